@@ -14,6 +14,25 @@ find_package(fmt REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# CI's second build: every target, tests included, under AddressSanitizer and UBSan; any UB is
+# fatal (no recover), so a test that triggers it fails instead of printing and passing.
+option(ASCENT_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+# The libFuzzer target tests/fuzz (clang only). Everything is then built with coverage
+# instrumentation and ASan + UBSan too, so the fuzzer sees into ascent_core and the same build
+# runs the whole suite under the sanitizers.
+option(ASCENT_FUZZ "Build the libFuzzer target tests/fuzz (needs clang)" OFF)
+if(ASCENT_SANITIZE OR ASCENT_FUZZ)
+  set(ASCENT_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${ASCENT_SANITIZER_FLAGS})
+  add_link_options(${ASCENT_SANITIZER_FLAGS})
+endif()
+if(ASCENT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ASCENT_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Everything but main() is a library, so the tests and the benchmarks link the same code.
 file(GLOB_RECURSE ASCENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM ASCENT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)

@@ -8,9 +8,11 @@ cd "$(dirname "$0")/.."
 
 # Build: yaml-cpp, CLI11, fmt (GoogleTest and Google Benchmark come with the base toolchain).
 # Tests: the independent YAML 1.2 reader and schema validator, plotting, shell linting.
+# Throughput: Google Benchmark, valgrind (callgrind's instruction counts), GNU parallel (the sweep recipe).
 packages=(
   cmake g++ libyaml-cpp-dev libcli11-dev libfmt-dev libgtest-dev
   python3-ruamel.yaml python3-jsonschema python3-matplotlib
+  libbenchmark-dev valgrind parallel shellcheck
 )
 
 missing=()

@@ -15,8 +15,16 @@ foreach(area unit regression)
   endif()
 endforeach()
 
+# Throughput benchmarks: built, smoke-run only (tests/bench/CMakeLists.txt).
+add_subdirectory(bench)
+
 # Tests that drive the installed shape of the tool from outside: the CLI, the schema, the missions.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)
 foreach(script ${cli_tests})
   include(${script})
 endforeach()
+
+# The libFuzzer target and its two ctests (label fuzz): a fixed, repeatable pass and the corpus.
+if(ASCENT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

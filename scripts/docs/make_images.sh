@@ -5,6 +5,10 @@
 #   problem-1.png   the six trajectory panels of Problem 1 (scripts/plot/plot_trajectory.py)
 #   runs-1-3.png    the three runs overlaid
 #   fig7.png        Fig. 7 of the report: injection altitude against speed (scripts/figures/fig7.py)
+#   fig3.png        Fig. 3: apogee altitude against perigee injection speed (scripts/figures/fig3.py)
+#   injection-fig8.png, injection-fig9.png
+#                   Fig. 8 and 9: azimuth, inclination and speed against the launch azimuth, from
+#                   the two-goal Fig. 7 mission solved for every azimuth (scripts/figures/fig8_fig9.py)
 #
 #   scripts/docs/make_images.sh ASCENT_BINARY [OUT_DIR]     (OUT_DIR default: scripts/docs/images)
 #
@@ -43,8 +47,19 @@ done
 "$py" "$src/scripts/figures/fig7.py" "$work/problem-1" "$work/problem-2" "$work/run-3" \
   --out "$out/fig7" --format png --dpi "$dpi" > "$work/fig7.txt"
 
+"$py" "$src/scripts/figures/fig3.py" --ascent "$ascent" --mark 8.246 \
+  --out "$out/fig3" --format png --dpi "$dpi" > /dev/null
+"$ascent" solve "$src/missions/rally6/fig7-two-goals.yaml" --out "$work/fig7-two-goals" \
+  --set 'launch_site.azimuth={from: 0 deg, to: 360 deg, step: 1 deg}' > /dev/null 2> "$work/fig7-two-goals.log" || {
+  echo "make_images: ascent solve fig7-two-goals failed:" >&2
+  tail -5 "$work/fig7-two-goals.log" >&2
+  exit 1
+}
+"$py" "$src/scripts/figures/fig8_fig9.py" "$work/fig7-two-goals" --out "$out/injection" \
+  --format png --dpi "$dpi" > /dev/null
+
 status=0
-for image in problem-1 runs-1-3 fig7; do
+for image in problem-1 runs-1-3 fig7 fig3 injection-fig8 injection-fig9; do
   size=$(stat -c %s "$out/$image.png")
   echo "$out/$image.png ($size bytes)"
   if [ "$size" -ge "$max_bytes" ]; then

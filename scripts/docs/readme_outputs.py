@@ -11,6 +11,7 @@ section lies between `<!-- section:NAME -->` and `<!-- /section:NAME -->` and is
   output-solve   stdout of `ascent solve missions/rally6/problem-1.yaml` (the worked example)
   output-fig7    stdout of `scripts/figures/fig7.py` on Runs 1-3 (needs python3-matplotlib)
   output-check   stdout of `ascent check missions/`
+  output-study   stdout of `ascent study --repeats 0` (the convergence tables, markdown, no times)
 
 A change to the solver's numbers, the text report or the shipped missions shows up here, and
 the README is regenerated with --write. Exits 77 (skipped) when /usr/bin/python3 has no
@@ -55,10 +56,12 @@ def sections(ascent, work):
     fig7 = "".join(line for line in fig7.splitlines(keepends=True)
                    if not line.startswith("fig7: wrote "))
     check = run([ascent, "check", "missions/"])
+    study = run([ascent, "study", "--repeats", "0"])
     return {
         "output-solve": (fenced(solve), f"`ascent solve {FIG7_MISSIONS[0]}`"),
         "output-fig7": (fenced(fig7), "`scripts/figures/fig7.py`"),
         "output-check": (fenced(check), "`ascent check missions/`"),
+        "output-study": (study, "`ascent study --repeats 0`"),
     }
 
 

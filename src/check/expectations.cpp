@@ -58,6 +58,47 @@ void compare_state(std::vector<ValueCheck>& checks, const std::string& prefix, c
   }
 }
 
+// The injection keys expect.injection may name, their SI units and where they sit in an Injection.
+struct InjectionField {
+  const char* name;
+  const char* unit;
+  std::optional<ExpectedValue> ExpectedInjection::*expected;
+  double Injection::*got;
+};
+constexpr InjectionField injection_fields[] = {
+    {"inertial_speed", "m/s", &ExpectedInjection::inertial_speed, &Injection::inertial_speed_m_s},
+    {"inertial_flight_path_angle", "rad", &ExpectedInjection::inertial_flight_path_angle,
+     &Injection::inertial_flight_path_angle_rad},
+    {"inertial_azimuth", "rad", &ExpectedInjection::inertial_azimuth, &Injection::inertial_azimuth_rad},
+    {"inclination", "rad", &ExpectedInjection::inclination, &Injection::inclination_rad},
+    {"semi_major_axis", "m", &ExpectedInjection::semi_major_axis, &Injection::semi_major_axis_m},
+    {"eccentricity", "", &ExpectedInjection::eccentricity, &Injection::eccentricity},
+    {"perigee_altitude", "m", &ExpectedInjection::perigee_altitude, &Injection::perigee_altitude_m},
+    {"apogee_altitude", "m", &ExpectedInjection::apogee_altitude, &Injection::apogee_altitude_m},
+    {"period", "s", &ExpectedInjection::period, &Injection::period_s},
+};
+
+// Against the summary's `injection`, the first launch azimuth's.
+void compare_injection(std::vector<ValueCheck>& checks, const ExpectedInjection& expected, const Summary& summary) {
+  const Injection* got = summary.injections.empty() ? nullptr : &summary.injections.front();
+  for (const InjectionField& field : injection_fields) {
+    const std::optional<ExpectedValue>& value = expected.*field.expected;
+    if (!value) continue;
+    checks.push_back(compare(std::string("injection.") + field.name, field.unit,
+                             got ? std::optional<double>(got->*field.got) : std::nullopt, *value));
+  }
+  if (expected.orbit) {
+    ValueCheck check;
+    check.what = "injection.orbit";
+    check.present = got != nullptr;
+    check.expected_text = *expected.orbit;
+    check.got_text = got ? orbit_kind_name(got->orbit) : "";
+    check.passed = got && check.got_text == check.expected_text;
+    check.miss_ratio = check.passed ? 0.0 : std::numeric_limits<double>::infinity();
+    checks.push_back(check);
+  }
+}
+
 const StateRecord* stage_end(const Summary& summary, const std::string& id) {
   for (const StageEnd& stage : summary.stages) {
     if (stage.id == id) return &stage.end;
@@ -108,10 +149,23 @@ ExpectationResult check_expectations(const ExpectSettings& expect, const Summary
     return result;
   }
   for (std::size_t i = 0; i < expect.targets.size(); ++i) {
-    const std::string unit = i < mission.targets.size() ? si_unit(mission.targets[i].vary.field) : "";
+    // One value: targets.N; a list (Newton's method): targets.N.1, targets.N.2, ...
+    const std::vector<ExpectedValue>& values = expect.targets[i].values;
+    for (std::size_t j = 0; j < values.size(); ++j) {
+      const bool known = i < mission.targets.size() && j < mission.targets[i].vary.size();
+      const std::string unit = known ? si_unit(mission.targets[i].vary[j].parameter.field) : "";
+      const bool present = i < summary.targets.size() && j < summary.targets[i].values.size();
+      const std::optional<double> got = present ? std::optional<double>(summary.targets[i].values[j]) : std::nullopt;
+      const bool list = known && mission.targets[i].method == TargetMethod::newton;
+      result.checks.push_back(
+          compare(list ? fmt::format("targets.{}.{}", i + 1, j + 1) : fmt::format("targets.{}", i + 1), unit, got, values[j]));
+    }
+  }
+  if (expect.injection) compare_injection(result.checks, *expect.injection, summary);
+  if (expect.capability) {
     const std::optional<double> got =
-        i < summary.targets.size() ? std::optional<double>(summary.targets[i].value) : std::nullopt;
-    result.checks.push_back(compare(fmt::format("targets.{}", i + 1), unit, got, expect.targets[i]));
+        summary.capability ? std::optional<double>(summary.capability->payload_kg) : std::nullopt;
+    result.checks.push_back(compare("capability", "kg", got, *expect.capability));
   }
   if (expect.final) compare_state(result.checks, "final.", *expect.final, summary.final ? &*summary.final : nullptr);
   for (const ExpectedStageState& stage : expect.stages) {
@@ -136,6 +190,10 @@ std::string describe(const ExpectationResult& result) {
     return fmt::format("{} value{} within tolerance", result.checks.size(), result.checks.size() == 1 ? "" : "s");
   }
   const ValueCheck& worst = *result.worst;
+  if (!worst.expected_text.empty()) {
+    return fmt::format("{}: got {}, expected {}", worst.what, worst.present ? worst.got_text : "nothing (not in the summary)",
+                       worst.expected_text);
+  }
   const std::string unit = worst.unit.empty() ? "" : " " + worst.unit;
   // Shortest round-trip for got and expected: a miss in the last digits must stay visible.
   const std::string got = worst.present ? fmt::format("{}{}", worst.got, unit) : "nothing (not in the summary)";

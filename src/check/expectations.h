@@ -21,6 +21,9 @@ struct ValueCheck {
   double allowed = 0.0;      // the larger of tolerance and rel_tolerance * |value|
   bool passed = false;       // |got - value| <= allowed
   double miss_ratio = 0.0;   // |got - value| / allowed; +inf when allowed is 0 or got is absent
+  // A value that is a word (injection.orbit): compared for equality, `got` and `expected` unused.
+  std::string got_text;
+  std::string expected_text;  // non-empty for such a value
 };
 
 struct ExpectationResult {

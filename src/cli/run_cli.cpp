@@ -3,11 +3,15 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/apogee_command.h"
+#include "cli/atmosphere_command.h"
 #include "cli/check_command.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
 #include "cli/schema_command.h"
 #include "cli/solve_command.h"
+#include "cli/study_command.h"
+#include "cli/sweep_command.h"
 #include "cli/validate_command.h"
 #include "loader/load_mission.h"
 #include "output/output_folder.h"
@@ -30,12 +34,20 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(0, 1);  // none is reported below, naming what was typed instead
 
   SolveOptions solve;
+  SweepOptions sweep;
   CheckOptions check;
   ValidateOptions validate;
   CLI::App* solve_command = add_solve_command(app, solve);
+  CLI::App* sweep_command = add_sweep_command(app, sweep);
   CLI::App* check_command = add_check_command(app, check);
   CLI::App* validate_command = add_validate_command(app, validate);
   CLI::App* schema_command = add_schema_command(app);
+  AtmosphereOptions atmosphere;
+  CLI::App* atmosphere_command = add_atmosphere_command(app, atmosphere);
+  StudyOptions study;
+  CLI::App* study_command = add_study_command(app, study);
+  ApogeeOptions apogee;
+  CLI::App* apogee_command = add_apogee_command(app, apogee);
   // Set after the commands so they stay strict: only the top level collects unknown words, so
   // that `ascent bogus` is reported as such rather than as a missing command.
   app.allow_extras();
@@ -57,9 +69,13 @@ int run_cli(int argc, char** argv) {
 
   try {
     if (solve_command->parsed()) return run_solve(solve);
+    if (sweep_command->parsed()) return run_sweep(sweep);
     if (check_command->parsed()) return run_check(check);
     if (validate_command->parsed()) return run_validate(validate);
     if (schema_command->parsed()) return run_schema();
+    if (atmosphere_command->parsed()) return run_atmosphere(atmosphere);
+    if (study_command->parsed()) return run_study(study);
+    if (apogee_command->parsed()) return run_apogee(apogee);
   } catch (const InputError& error) {
     print_error(error.what());
     return exit_invalid_input;
@@ -70,7 +86,7 @@ int run_cli(int argc, char** argv) {
     print_error("interrupted; no output written");
     return exit_interrupted;
   }
-  print_error("no command given: solve, check, validate or schema (see 'ascent --help')");
+  print_error("no command given: solve, sweep, check, validate, schema or atmosphere (see 'ascent --help')");
   return exit_invalid_input;
 }
 

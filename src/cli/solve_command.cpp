@@ -6,14 +6,17 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "analysis/angle_of_attack_watch.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
 #include "loader/load_mission.h"
+#include "output/injection_output.h"
 #include "output/iteration_log.h"
 #include "output/output_folder.h"
 #include "output/summary_json.h"
 #include "output/text_report.h"
 #include "output/trajectory_csv.h"
+#include "output/vehicle_report.h"
 #include "solve/solve_mission.h"
 
 namespace ascent {
@@ -61,13 +64,18 @@ int run_solve(const SolveOptions& options) {
 
   SolveObservers observers;
   observers.on_trial = [&](const TrialEvent& trial) {
-    for (const std::string& line : format_trial_lines(trial, mission.targets.at(trial.target_index).vary_path)) {
+    for (const std::string& line : format_trial_lines(trial, vary_label(mission.targets.at(trial.target_index)))) {
       fmt::print(stderr, "{}\n", line);
     }
     throw_if_interrupted();
   };
   observers.on_trajectory = [&](const TrajectoryRow& row) {
     trajectory.write(row);
+    throw_if_interrupted();
+  };
+  std::size_t capability_trials = 0;
+  observers.on_capability_trial = [&](const CapabilityTrial& trial) {
+    fmt::print(stderr, "{}\n", capability_trial_line(++capability_trials, trial, *mission.capability));
     throw_if_interrupted();
   };
   const Summary summary = solve_mission(mission, observers);
@@ -82,11 +90,16 @@ int run_solve(const SolveOptions& options) {
   }
   const std::string json = summary_json(summary, mission);
   folder.write_file("summary.json", json);
+  // One row per launch azimuth, beside the summary (whose `injection` is the first row).
+  if (summary.ok() && !summary.injections.empty()) folder.write_file("injection-table.csv", injection_table_csv(summary));
   folder.commit();
 
   const std::string result = options.format == "json" ? json : text_report(summary, mission);
   std::fwrite(result.data(), 1, result.size(), stdout);
   std::fflush(stdout);
+  for (const AngleOfAttackWarning& warning : summary.angle_of_attack_warnings) {
+    print_error("warning: " + describe(warning));
+  }
   const Outcome outcome = outcome_of(summary);
   if (!outcome.message.empty()) print_error(outcome.message);
   return outcome.exit_status;

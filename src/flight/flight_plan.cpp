@@ -16,4 +16,15 @@ FlightPlan make_flight_plan(const EnvironmentSettings& environment, const std::v
   return plan;
 }
 
+FlightPlan make_flight_plan(const MissionSettings& mission, const std::vector<StageSettings>& stages) {
+  FlightPlan plan = make_flight_plan(mission.environment, stages);
+  plan.integrator = mission.integrator;
+  plan.pitch_over = mission.launch.pitch_over;
+  // The report's mesh keeps the listing's launch thrust; the methods meant to converge take its
+  // limit (physics/forces.h, StageModel::listing_launch_thrust).
+  const bool report_mesh = plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events;
+  for (PlannedStage& stage : plan.stages) stage.model.listing_launch_thrust = report_mesh;
+  return plan;
+}
+
 }  // namespace ascent

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,16 @@ struct PlannedStage {
 
 struct FlightPlan {
   EnvironmentSettings environment;
+  IntegratorSettings integrator;             // default: the report's RK4 mesh
+  std::optional<PitchOverSettings> pitch_over;  // launch.pitch_over
   std::vector<PlannedStage> stages;
 };
 
+// The report's flight: RK4 on each stage's mesh, no pitch-over.
 FlightPlan make_flight_plan(const EnvironmentSettings& environment, const std::vector<StageSettings>& stages);
+
+// The mission's flight with `stages` (the mission's own, or a trial's): its environment,
+// integrator and launch.
+FlightPlan make_flight_plan(const MissionSettings& mission, const std::vector<StageSettings>& stages);
 
 }  // namespace ascent

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <map>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "loader/block_reader.h"
+#include "loader/target_binding.h"
+#include "loader/model_binding.h"
+#include "loader/vehicle_binding.h"
 #include "loader/yaml_scalar.h"
 
 namespace ascent::loader {
@@ -18,44 +20,6 @@ namespace ascent::loader {
 namespace {
 
 using units::Kind;
-
-// The choices' names and the enums they bind to, one table per choice for both directions.
-template <class Enum>
-struct Named {
-  std::string_view name;
-  Enum value;
-};
-constexpr Named<AtmosphereModel> kAtmospheres[] = {{"rally6", AtmosphereModel::rally6}, {"vacuum", AtmosphereModel::vacuum}};
-constexpr Named<AerodynamicsModel> kAerodynamics[] = {{"rally6", AerodynamicsModel::rally6},
-                                                      {"none", AerodynamicsModel::none}};
-constexpr Named<IntegratorMethod> kIntegrators[] = {{"rk4", IntegratorMethod::rk4}};
-
-template <class Enum, std::size_t N>
-Enum value_named(const Named<Enum> (&table)[N], std::string_view name) {
-  for (const auto& entry : table) {
-    if (entry.name == name) return entry.value;
-  }
-  throw std::logic_error("loader: the choice " + std::string(name) + " is in the field table but not bound");
-}
-
-template <class Enum, std::size_t N>
-std::string_view name_of(const Named<Enum> (&table)[N], Enum value) {
-  for (const auto& entry : table) {
-    if (entry.value == value) return entry.name;
-  }
-  throw std::logic_error("loader: a choice without a name");
-}
-
-// A quantity whose kind follows another field: written with a unit of another kind, it is wrong
-// here. `like` names the field whose kind it takes.
-double of_kind(const Checked& value, Kind kind, const std::string& like) {
-  if (value.written_kind && *value.written_kind != kind) {
-    const auto& noun = units::info(kind).noun;
-    fail_semantic(value, value.written + " (" + std::string(units::info(*value.written_kind).noun) + ")",
-                  std::string(noun) + " like " + like + units::expected_text(kind).substr(noun.size()));
-  }
-  return value.number;
-}
 
 class Binder {
  public:
@@ -66,28 +30,32 @@ class Binder {
     m.source = source;
     m.name = root_.text("name");
     m.description = root_.text("description");
-    m.environment = environment(root_.block("environment"));
-    m.integrator.method = value_named(kIntegrators, root_.block("integrator").text("method"));
-    for (const Checked& stage : root_.member("stages")->items) m.stages.push_back(this->stage(stage));
+    m.environment = environment(root_.block("environment"), source);
+    m.integrator = bind_integrator(root_.block("integrator"));
+    m.launch = bind_launch(root_.block("launch"));
+    if (root_.member("vehicle")) m.vehicle = bind_vehicle(root_.block("vehicle"));
+    for (const Checked& stage : root_.member("stages")->items) m.stages.push_back(this->stage(stage, m));
     if (const Checked* targets = root_.member("targets")) {
       for (const Checked& target : targets->items) m.targets.push_back(this->target(target, m));
     }
+    if (root_.member("launch_site")) m.launch_site = launch_site(root_.block("launch_site"));
+    m.capability = bind_capability(root_, m);
     if (const Checked* expect = root_.member("expect")) m.expect = this->expect(*expect, m);
+    if (m.vehicle) derive_vehicle_stages(m, root_);  // the stages of motion's values, from the vehicle
     return m;
   }
 
  private:
-  static EnvironmentSettings environment(const BlockReader& env) {
+  static EnvironmentSettings environment(const BlockReader& env, const std::string& source) {
     EnvironmentSettings e;
     e.gravitational_parameter_m3_s2 = env.number("gravitational_parameter");
     e.earth_radius_m = env.number("earth_radius");
     e.sea_level_pressure_pa = env.number("sea_level_pressure");
-    e.atmosphere = value_named(kAtmospheres, env.text("atmosphere"));
-    e.aerodynamics = value_named(kAerodynamics, env.text("aerodynamics"));
+    bind_models(env, source, e);
     return e;
   }
 
-  StageSettings stage(const Checked& checked) {
+  StageSettings stage(const Checked& checked, MissionSettings& m) {
     const BlockReader r(checked, *mission_block().field("stages")->block);
     StageSettings s;
     s.id = r.text("id");
@@ -98,12 +66,14 @@ class Binder {
       fail_semantic(id.place, fmt::format("stages.{}.id", stage_index_.size() + 1),
                     id.written + fmt::format(" again (stage {} has it)", first->second + 1), "a stage id no other stage has");
     }
-    s.duration_s = r.number("duration");
-    s.initial_mass_kg = r.number("initial_mass");
+    bind_motion_plan(r, m.vehicle);  // the vehicle form's plan, or the raw form's required keys
+    // Absent only in the vehicle form, which derives them once every stage is bound.
+    s.duration_s = r.member("duration") ? r.number("duration") : 0.0;
+    s.initial_mass_kg = r.member("initial_mass") ? r.number("initial_mass") : 0.0;
     s.mass_flow_kg_s = r.number("mass_flow");
     s.vacuum_thrust_n = r.number("vacuum_thrust");
     s.thrust_ratio = r.number("thrust_ratio");
-    s.diameter_m = r.number("diameter");
+    s.diameter_m = r.member("diameter") ? r.number("diameter") : 0.0;
     s.intervals = static_cast<int>(r.integer("intervals"));  // at most 10^6 by the table
     if (r.member("tilt")) {
       const BlockReader tilt = r.block("tilt");
@@ -129,46 +99,67 @@ class Binder {
     return it->second;
   }
 
-  StageParameter vary(const Checked& vary, const MissionSettings& m) const {
-    // The shape guarantees STAGE_ID.SUFFIX with a known suffix.
-    const auto dot = vary.text.find('.');
-    const std::string id = vary.text.substr(0, dot);
-    const std::string suffix = vary.text.substr(dot + 1);
-    StageParameter p;
-    p.stage_index = stage_named(vary, vary.written, id, "a path starting with a stage id");
-    for (const auto& v : varied_fields()) {
-      if (v.suffix == suffix) p.field = v.field;
-    }
-    if (suffix.compare(0, 5, "tilt.") == 0 && !m.stages[p.stage_index].tilt) {
-      fail_semantic(vary, vary.written + " (" + id + " has no tilt window)",
-                    "a value the stage has: give " + id + " a tilt block to vary its tilt");
-    }
-    return p;
+  StageNamed stage_lookup() const {
+    return [this](const Checked& reference, const std::string& written, const std::string& id, const std::string& what) {
+      return stage_named(reference, written, id, what);
+    };
   }
 
   TargetSettings target(const Checked& checked, const MissionSettings& m) const {
-    const BlockReader r(checked, *mission_block().field("targets")->block);
-    TargetSettings t;
-    t.vary_path = r.text("vary");
-    t.vary = vary(*r.member("vary"), m);
-    const Kind kind = varied_kind(t.vary.field);
-    const auto& guesses = r.member("guesses")->items;
-    t.first_guess = of_kind(guesses.at(0), kind, t.vary_path);
-    t.second_guess = of_kind(guesses.at(1), kind, t.vary_path);
-    t.at_stage_index = m.stages.size() - 1;
-    if (const Checked* at = r.member("at")) t.at_stage_index = stage_named(*at, at->written, at->text, "a stage id");
-    for (const auto& g : goals()) {
-      if (const Checked* goal = r.member(g.key)) {  // exactly one, by the shape
-        t.goal = g.goal;
-        t.goal_value = goal->number;
+    return bind_target(BlockReader(checked, *mission_block().field("targets")->block), m, stage_lookup());
+  }
+
+  // The azimuth is one angle, a list, or a range {from, to, step} expanded here.
+  LaunchSiteSettings launch_site(const BlockReader& r) const {
+    LaunchSiteSettings s;
+    s.latitude_rad = r.number("latitude");
+    const Checked& azimuth = *r.member("azimuth");
+    if (azimuth.type == Checked::Type::number) {
+      s.azimuth_form = AzimuthForm::value;
+      s.azimuths_rad = {azimuth.number};
+    } else if (azimuth.type == Checked::Type::list) {
+      s.azimuth_form = AzimuthForm::list;
+      for (const Checked& a : azimuth.items) s.azimuths_rad.push_back(a.number);
+    } else {
+      const FieldSpec& field = *mission_block().field("launch_site")->block->field("azimuth");
+      const BlockReader range(azimuth, *alternative_for(field, FieldType::block)->block);
+      s.azimuth_form = AzimuthForm::range;
+      s.azimuth_from_rad = range.number("from");
+      s.azimuth_to_rad = range.number("to");
+      s.azimuth_step_rad = range.number("step");
+      const std::size_t n = azimuth_range_count(s.azimuth_from_rad, s.azimuth_to_rad, s.azimuth_step_rad);
+      if (!(s.azimuth_step_rad > 0.0)) {
+        fail_semantic(range.place_of("step"), range.path_of("step"), range.member("step")->written,
+                      "an angle greater than 0");
       }
+      if (n == 0) {
+        fail_semantic(range.place_of("to"), range.path_of("to"), range.member("to")->written + " (before from)",
+                      "an angle at or after from");
+      }
+      if (n > kMaxAzimuths) {
+        fail_semantic(range.place_of("step"), range.path_of("step"), fmt::format("{} ({} azimuths)", range.member("step")->written, n),
+                      fmt::format("a step giving at most {} azimuths", kMaxAzimuths));
+      }
+      for (std::size_t i = 0; i < n; ++i) s.azimuths_rad.push_back(s.azimuth_from_rad + static_cast<double>(i) * s.azimuth_step_rad);
     }
-    const GoalSpec& goal = goal_spec(t.goal);
-    t.tolerance = of_kind(*r.member("tolerance"), kind, t.vary_path);
-    t.max_iterations = static_cast<int>(r.integer("max_iterations"));  // at most 1000 by the table
-    t.goal_tolerance = goal.default_tolerance;
-    if (const Checked* tol = r.member("goal_tolerance")) t.goal_tolerance = of_kind(*tol, goal.unit, r.path_of(goal.key));
-    return t;
+    if (azimuth.type == Checked::Type::list && s.azimuths_rad.size() > kMaxAzimuths) {
+      fail_semantic(azimuth, fmt::format("{} azimuths", s.azimuths_rad.size()), fmt::format("at most {}", kMaxAzimuths));
+    }
+    if (const Checked* stage = r.member("rotation_stage")) {
+      s.rotation_stage_index = stage_named(*stage, stage->written, stage->text, "a stage id");
+    }
+    return s;
+  }
+  static constexpr std::size_t kMaxAzimuths = 1000000;  // like a stage's intervals
+
+  static ExpectedInjection expected_injection(const BlockReader& r) {
+    ExpectedInjection e;
+    for (const auto& k : injection_keys()) {
+      // The kinds are fixed by the table and checked by the shape already.
+      if (r.member(k.key)) e.*k.member = expected_value(r.block(k.key), std::nullopt, "");
+    }
+    if (r.member("orbit")) e.orbit = r.text("orbit");
+    return e;
   }
 
   static ExpectedValue expected_value(const BlockReader& r, std::optional<Kind> kind, const std::string& like) {
@@ -184,7 +175,7 @@ class Binder {
     ExpectedState state;
     for (const auto& k : state_keys()) {
       // The kinds are fixed by the table and checked by the shape already.
-      if (r.member(k.key)) state.*expected_state_member(k.key) = expected_value(r.block(k.key), std::nullopt, "");
+      if (r.member(k.key)) state.*k.member = expected_value(r.block(k.key), std::nullopt, "");
     }
     return state;
   }
@@ -199,9 +190,15 @@ class Binder {
       }
       const BlockSpec& spec = *mission_block().field("expect")->block->field("targets")->block;
       for (std::size_t i = 0; i < targets->items.size(); ++i) {
-        const TargetSettings& t = m.targets[i];
-        e.targets.push_back(expected_value(BlockReader(targets->items[i], spec), varied_kind(t.vary.field), t.vary_path));
+        e.targets.push_back(bind_expected_target(BlockReader(targets->items[i], spec), m.targets[i]));
       }
+    }
+    if (const Checked* injection = r.member("injection")) {
+      if (!m.launch_site) {
+        fail_semantic(*injection, "an expected injection without a launch_site",
+                      "expect.injection only beside a launch_site block, which gives the injection");
+      }
+      e.injection = expected_injection(r.block("injection"));
     }
     if (r.member("final")) e.final = expected_state(r.block("final"));
     if (const Checked* stages = r.member("stages")) {
@@ -213,11 +210,18 @@ class Binder {
         e.stages.push_back(s);
       }
     }
-    e.expect_failure = r.text("status") == "failed";
+    e.expect_failure = value_named(status_choices(), r.text("status"));
     e.reason_substring = r.text("reason");
     if (const Checked* reason = r.member("reason"); reason && !e.expect_failure) {
       fail_semantic(*reason, reason->written + " (with status ok)",
                     "a reason only beside status: failed (it is the substring a failure's reason must contain)");
+    }
+    if (const Checked* capability = r.member("capability")) {
+      if (!m.capability) {
+        fail_semantic(*capability, "an expected capability without a capability block",
+                      "expect.capability only beside a capability block, which solves for it");
+      }
+      e.capability = expected_value(r.block("capability"), std::nullopt, "");  // a mass, by the table
     }
     return e;
   }
@@ -227,20 +231,6 @@ class Binder {
 };
 
 }  // namespace
-
-std::string_view choice_name(AtmosphereModel model) { return name_of(kAtmospheres, model); }
-std::string_view choice_name(AerodynamicsModel model) { return name_of(kAerodynamics, model); }
-std::string_view choice_name(IntegratorMethod method) { return name_of(kIntegrators, method); }
-
-std::optional<ExpectedValue> ExpectedState::*expected_state_member(std::string_view key) {
-  if (key == "time") return &ExpectedState::time;
-  if (key == "speed") return &ExpectedState::speed;
-  if (key == "flight_path_angle") return &ExpectedState::flight_path_angle;
-  if (key == "altitude") return &ExpectedState::altitude;
-  if (key == "range") return &ExpectedState::range;
-  if (key == "mass") return &ExpectedState::mass;
-  throw std::logic_error("loader: state key " + std::string(key) + " is in the table but not bound");
-}
 
 MissionSettings bind_mission(const Checked& mission, const std::string& source) {
   return Binder(mission).bind(source);

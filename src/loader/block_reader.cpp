@@ -38,8 +38,38 @@ std::string BlockReader::text(std::string_view key) const {
   return std::string(*f.default_text);
 }
 
+bool BlockReader::boolean(std::string_view key) const {
+  if (const Checked* m = member(key)) return m->boolean;
+  const FieldSpec& f = field(key);
+  if (!f.default_boolean) throw std::logic_error("loader: " + path_of(key) + " has no default boolean");
+  return *f.default_boolean;
+}
+
+std::string BlockReader::model_name(std::string_view key) const {
+  const Checked* m = member(key);
+  if (m && m->type == Checked::Type::block) return m->member("model")->text;
+  return text(key);
+}
+
+BlockReader BlockReader::model_block(std::string_view key) const {
+  const Checked* m = member(key);
+  if (m == nullptr || m->type != Checked::Type::block) throw std::logic_error("loader: " + path_of(key) + " is not a mapping");
+  const BlockSpec* variant = model_variant(field(key), m->member("model")->text);
+  if (variant == nullptr) throw std::logic_error("loader: " + path_of(key) + " names no model of the table");
+  return BlockReader(*m, *variant);
+}
+
 std::string BlockReader::path_of(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+double of_kind(const Checked& value, units::Kind kind, const std::string& like) {
+  if (value.written_kind && *value.written_kind != kind) {
+    const auto& noun = units::info(kind).noun;
+    fail_semantic(value, value.written + " (" + std::string(units::info(*value.written_kind).noun) + ")",
+                  std::string(noun) + " like " + like + units::expected_text(kind).substr(noun.size()));
+  }
+  return value.number;
 }
 
 Place BlockReader::place_of(std::string_view key) const {

@@ -22,6 +22,11 @@ class BlockReader {
   double number(std::string_view key) const;
   std::int64_t integer(std::string_view key) const;
   std::string text(std::string_view key) const;
+  bool boolean(std::string_view key) const;
+  // A model field's value: its name (a plain one, or the `model` of its mapping), and the mapping
+  // read with its own block's table entry (only when the value is a mapping).
+  std::string model_name(std::string_view key) const;
+  BlockReader model_block(std::string_view key) const;
 
   // The key's path, and where a message about it points: at its value, else at the block.
   std::string path_of(std::string_view key) const;
@@ -49,5 +54,9 @@ class BlockReader {
 [[noreturn]] inline void fail_semantic(const Checked& value, std::string found, std::string expected) {
   fail_semantic(value.place, value.path, std::move(found), std::move(expected));
 }
+
+// A quantity whose kind follows another field (a guess of the varied value's kind): written with
+// a unit of another kind, it is wrong here. `like` names the field whose kind it takes.
+double of_kind(const Checked& value, units::Kind kind, const std::string& like);
 
 }  // namespace ascent::loader

@@ -16,12 +16,13 @@
 namespace ascent::loader {
 
 struct Checked {
-  enum class Type { number, integer, text, block, list };
+  enum class Type { number, integer, text, block, list, boolean };
   Type type = Type::block;
   double number = 0.0;                      // number: SI
   std::optional<units::Kind> written_kind;  // number: the kind of the unit written; none for a bare number
   std::int64_t integer = 0;
   std::string text;                                      // text and choice
+  bool boolean = false;                                  // boolean
   std::vector<std::pair<std::string, Checked>> members;  // block: the keys present (block map: as written)
   std::vector<Checked> items;                            // list
   std::string path;     // burn1.tilt.start, targets.1.guesses.2; empty for the mission itself

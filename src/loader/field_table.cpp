@@ -2,6 +2,7 @@
 // contract says "the defaults are the report's"; limits are the contract's.
 #include "loader/field_table.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -48,12 +49,50 @@ FieldSpec text(std::string_view key, std::string_view noun, std::string_view des
   return f;
 }
 
-FieldSpec choice(std::string_view key, std::vector<std::string_view> choices, std::string_view description) {
+template <class Value>
+FieldSpec choice(std::string_view key, const std::vector<Choice<Value>>& choices, std::string_view description) {
   FieldSpec f;
   f.key = key;
   f.type = FieldType::choice;
-  f.choices = std::move(choices);
+  for (const auto& c : choices) f.choices.push_back(c.name);
   f.description = description;
+  return f;
+}
+
+FieldSpec boolean(std::string_view key, std::string_view description) {
+  FieldSpec f;
+  f.key = key;
+  f.type = FieldType::boolean;
+  f.description = description;
+  return f;
+}
+
+// The `model` key that opens a model's mapping: a choice of its one name.
+FieldSpec model_key(std::string_view name) {
+  FieldSpec f;
+  f.key = "model";
+  f.type = FieldType::choice;
+  f.choices = {name};
+  f.description = "Names the model; its parameters follow.";
+  return std::move(f).required();
+}
+
+// A model: a plain name from `names` for a model without parameters, or a mapping (one of
+// `variants`, told apart by their `model` key) for one with. `names` lists every model, so binding
+// maps a variant's name to its enum the same way.
+template <class Value>
+FieldSpec model(std::string_view key, const std::vector<Choice<Value>>& names, std::vector<const BlockSpec*> variants,
+                std::string_view description) {
+  FieldSpec f;
+  f.key = key;
+  f.type = FieldType::model;
+  f.description = description;
+  f.variants = std::move(variants);
+  for (const auto& c : names) {
+    bool has_mapping = false;
+    for (const BlockSpec* v : f.variants) has_mapping = has_mapping || v->fields.front().choices.front() == c.name;
+    if (!has_mapping) f.choices.push_back(c.name);
+  }
   return f;
 }
 
@@ -70,6 +109,25 @@ FieldSpec block_list(std::string_view key, const BlockSpec& spec, std::size_t mi
   FieldSpec f = block(key, spec, description);
   f.type = FieldType::block_list;
   f.min_items = min_items;
+  return f;
+}
+
+// `count` 0: a list of one or more.
+FieldSpec quantity_list_of(FieldSpec element, std::size_t count, std::string_view description) {
+  element.type = FieldType::quantity_list;
+  element.count = count;
+  element.description = description;
+  return element;
+}
+
+// The same key taking one of several shapes; the description is the field's, the alternatives'
+// are shown in the schema.
+FieldSpec either(std::string_view key, std::vector<FieldSpec> alternatives, std::string_view description) {
+  FieldSpec f;
+  f.key = key;
+  f.type = FieldType::either;
+  f.alternatives = std::move(alternatives);
+  f.description = description;
   return f;
 }
 
@@ -135,6 +193,13 @@ FieldSpec stage_reference(std::string_view key, std::string_view description) {
   return f;
 }
 
+// A vehicle stage's id, as a stage of motion names it (the ids follow the stage-id pattern).
+FieldSpec vehicle_reference(std::string_view key, std::string_view description) {
+  FieldSpec f = stage_reference(key, description);
+  f.noun = "a vehicle stage id";
+  return f;
+}
+
 // ---- the blocks ----
 
 const BlockSpec& tilt_block() {
@@ -159,18 +224,183 @@ const BlockSpec& stage_block() {
         "One stage of motion (a burn or a coast), flown with its own RK4 mesh.",
         {
             std::move(id).required(),
-            quantity("duration", Kind::time, "How long this stage of motion lasts.").required(),
-            quantity("initial_mass", Kind::mass, "Mass when this stage of motion begins.").required(),
-            quantity("mass_flow", Kind::mass_flow, "Propellant mass flow; 0 for a coast.").defaults_to(0.0),
-            quantity("vacuum_thrust", Kind::force, "Thrust in vacuum; 0 for a coast.").defaults_to(0.0),
-            quantity("thrust_ratio", Kind::dimensionless, "Vacuum over sea-level thrust, x of Eq. (5).").defaults_to(1.0),
-            quantity("diameter", Kind::length, "Reference diameter d; the reference area is S = pi d^2 / 4.").required(),
+            vehicle_reference("vehicle_stage",
+                              "With a vehicle block: the vehicle stage this stage of motion burns; its initial mass, "
+                              "mass flow, thrust, thrust ratio and diameter are derived from the vehicle. Absent: a "
+                              "coast.")
+                .defaults_by("a coast"),
+            vehicle_reference("drop",
+                              "With a vehicle block: at the start of this stage of motion, drop this vehicle stage and "
+                              "any below it still attached, with their jettison masses (a burn drops the stages below "
+                              "its own at ignition anyway).")
+                .defaults_by("nothing dropped but at a burn's ignition"),
+            quantity("duration", Kind::time,
+                     "How long this stage of motion lasts. With a vehicle block a burn may leave it out: it then burns "
+                     "the propellant left, M_p / mass flow.")
+                .defaults_by("required, but for a burn of a vehicle stage"),
+            quantity("initial_mass", Kind::mass,
+                     "Mass when this stage of motion begins. With a vehicle block it is derived (payload, the stages "
+                     "attached, less the propellant burnt); if given, it must agree.")
+                .defaults_by("required without a vehicle block"),
+            quantity("mass_flow", Kind::mass_flow,
+                     "Propellant mass flow; 0 for a coast. With a vehicle block: derived (if given, it must agree).")
+                .defaults_to(0.0),
+            quantity("vacuum_thrust", Kind::force,
+                     "Thrust in vacuum; 0 for a coast. With a vehicle block: derived (if given, it must agree).")
+                .defaults_to(0.0),
+            quantity("thrust_ratio", Kind::dimensionless,
+                     "Vacuum over sea-level thrust, x of Eq. (5). With a vehicle block: the burning stage's, for a "
+                     "coast that of the stage last burnt (if given, it must agree).")
+                .defaults_to(1.0),
+            quantity("diameter", Kind::length,
+                     "Reference diameter d; the reference area is S = pi d^2 / 4. With a vehicle block: the lowest "
+                     "vehicle stage's still attached, the top stage's once all are dropped (if given, it must agree).")
+                .defaults_by("required without a vehicle block"),
             integer("intervals", 1, 1000000, "RK4 steps in this stage (h = duration / intervals).").required(),
             block("tilt", tilt_block(), "The tilt program of Eq. (18); absent: alpha = 0 (a gravity turn).")
                 .defaults_by("none (alpha = 0)"),
         },
         {}, {}, "id"};
   }();
+  return spec;
+}
+
+// The vehicle form: Table 6's columns, one vehicle stage each, bottom to top.
+const BlockSpec& vehicle_stage_block() {
+  static const BlockSpec spec = [] {
+    FieldSpec id = stage_reference("id", "Names the vehicle stage in paths (vehicle.first.isp) and in a stage of "
+                                         "motion's vehicle_stage and drop; unique among the vehicle's stages.");
+    id.noun = "a vehicle stage id";
+    id.excluded = {"payload", "stages"};  // vehicle.payload must not name a stage
+    return BlockSpec{
+        "vehicle_stage", "a vehicle stage", "vehicle stages",
+        "One stage of the vehicle (a rocket stage, not a stage of motion), as Table 6 of the report describes it.",
+        {
+            std::move(id).required(),
+            quantity("ignition_mass", Kind::mass,
+                     "M0, Table 6's ignition weight. A check only: it must equal stage_mass + jettison_mass + what the "
+                     "stage carries (the next stage's ignition mass, or the payload). Not checked when --set changes "
+                     "a value of the vehicle (a payload change moves every stage's mass, as the report's IMA does).")
+                .defaults_by("not checked"),
+            quantity("stage_mass", Kind::mass,
+                     "M_s, Table 6's stage weight: the stage with its propellant, without what it carries.")
+                .required(),
+            quantity("propellant_mass", Kind::mass, "M_p, burnt at the mass flow: TBD * SMD = M_p.").required(),
+            quantity("isp", Kind::time,
+                     "Vacuum specific impulse; the mass flow is vacuum_thrust / (g0 isp), g0 = 9.80665 m/s^2 (the "
+                     "report's SMD = T_vac / I_sp in lbf and lb/s)."),
+            quantity("mass_flow", Kind::mass_flow, "The propellant mass flow, given instead of isp."),
+            quantity("vacuum_thrust", Kind::force, "T_vac, the thrust in vacuum.").required(),
+            quantity("thrust_ratio", Kind::dimensionless, "Vacuum over sea-level thrust, x of Eq. (5).").defaults_to(1.0),
+            quantity("diameter", Kind::length,
+                     "Reference diameter while this is the lowest stage attached (and, for the top stage, of the "
+                     "payload alone).")
+                .required(),
+            quantity("jettison_mass", Kind::mass,
+                     "Other mass dropped with this stage: an interstage, a fairing (Table 6's ignition weights add up "
+                     "only with it: 400000 - 274000 - 120000 = 6000 lb).")
+                .defaults_to(0.0),
+        },
+        {"isp", "mass_flow"}, {}, "id"};
+  }();
+  return spec;
+}
+
+const BlockSpec& vehicle_block() {
+  static const BlockSpec spec{
+      "vehicle", "the vehicle", "vehicles",
+      "The vehicle described physically; the stages of motion name the vehicle stage they burn and are derived "
+      "from it. A spent stage is dropped at the next burn's ignition, or by a stage of motion's drop.",
+      {
+          quantity("payload", Kind::mass,
+                   "What the vehicle carries above its top stage, kept to the end; changing it moves every stage "
+                   "of motion's mass (the report's IMA).")
+              .required(),
+          block_list("stages", vehicle_stage_block(), 1, "The vehicle's stages, bottom (first to burn) to top.")
+              .required(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& capability_block() {
+  static const BlockSpec spec = [] {
+    static const std::vector<Choice<bool>> maximized = {{"vehicle.payload", true}};
+    FieldSpec bracket;
+    bracket.key = "bracket";
+    bracket.type = FieldType::quantity_list;
+    bracket.unit = Kind::mass;
+    bracket.count = 2;
+    bracket.description = "Two payloads: one that reaches the goal and a larger one that does not.";
+    std::vector<FieldSpec> fields = {
+        choice("maximize", maximized, "The value maximized: the vehicle's payload.").required(),
+        std::move(bracket).required(),
+    };
+    std::vector<std::string_view> condition_keys;
+    for (const auto& c : capability_conditions()) {
+      condition_keys.push_back(c.key);
+      fields.push_back(quantity(c.key, c.unit, c.description));
+    }
+    fields.push_back(quantity("tolerance", Kind::mass, "Bisect until the bracket is at most this wide.").required());
+    return BlockSpec{
+        "capability", "the payload capability", "payload capabilities",
+        "The largest payload for which every target still converges and the final state meets the condition: an "
+        "outer bisection around the whole targeting. Needs a vehicle block.",
+        std::move(fields), std::move(condition_keys), {}, {}};
+  }();
+  return spec;
+}
+
+// The parameterised models of environment.atmosphere and environment.aerodynamics.
+const BlockSpec& exponential_atmosphere_block() {
+  static const BlockSpec spec{
+      "exponential_atmosphere", "an exponential atmosphere", "exponential atmospheres",
+      "Isothermal: rho = density e^(-h/H), p = sea_level_pressure e^(-h/H), c = sqrt(1.4 p / rho).",
+      {
+          model_key("exponential"),
+          quantity("density", Kind::density, "rho at h = 0.").required(),
+          quantity("scale_height", Kind::length, "H, of density and pressure alike.").required(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& table_atmosphere_block() {
+  static const BlockSpec spec{
+      "table_atmosphere", "a tabulated atmosphere", "tabulated atmospheres",
+      "A CSV file with the columns altitude_km, pressure_pa, density_kg_m3 (altitudes increasing): log p and "
+      "log rho linear in altitude between rows, the first row's values below it, vacuum above the last.",
+      {
+          model_key("table"),
+          text("file", "a file path", "The CSV file, relative to the mission file.").required(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& constant_aerodynamics_block() {
+  static const BlockSpec spec{
+      "constant_aerodynamics", "constant aerodynamics", "constant aerodynamics",
+      "The same coefficients at every Mach number; no induced drag (C_DL = 0).",
+      {
+          model_key("constant"),
+          quantity("drag_coefficient", Kind::dimensionless, "C_D0 of Eq. (7).").required(),
+          quantity("lift_slope", Kind::dimensionless, "dC_L/dalpha of Eq. (8), per radian.").defaults_to(0.0),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& table_aerodynamics_block() {
+  static const BlockSpec spec{
+      "table_aerodynamics", "tabulated aerodynamics", "tabulated aerodynamics",
+      "A CSV file with the columns mach, cd0, cdl, lift_slope (Mach increasing; lift_slope per radian): each "
+      "coefficient linear in Mach between rows, the end rows' values beyond them.",
+      {
+          model_key("table"),
+          text("file", "a file path", "The CSV file, relative to the mission file.").required(),
+      },
+      {}, {}, {}};
   return spec;
 }
 
@@ -184,9 +414,14 @@ const BlockSpec& environment_block() {
           quantity("earth_radius", Kind::length, "R, the Earth's radius.").defaults_to(6378145.0),
           quantity("sea_level_pressure", Kind::pressure, "p(0) of Eq. (6), whatever the atmosphere model.")
               .defaults_to(101325.0),
-          choice("atmosphere", {"rally6", "vacuum"}, "rally6: Table 1 of the report; vacuum: no air.")
+          model("atmosphere", atmosphere_choices(), {&exponential_atmosphere_block(), &table_atmosphere_block()},
+                "rally6: Table 1 of the report; vacuum: no air; us1976: the U.S. Standard Atmosphere 1976 (0-86 km, "
+                "isothermal above); or a mapping {model: exponential, density, scale_height} or {model: table, "
+                "file}.")
               .defaults_to_text("rally6"),
-          choice("aerodynamics", {"rally6", "none"}, "rally6: Eq. (10) to (12); none: no aerodynamic force.")
+          model("aerodynamics", aerodynamics_choices(), {&constant_aerodynamics_block(), &table_aerodynamics_block()},
+                "rally6: Eq. (10) to (12); none: no aerodynamic force; or a mapping {model: constant, "
+                "drag_coefficient, lift_slope} or {model: table, file}.")
               .defaults_to_text("rally6"),
       },
       {}, {}, {}};
@@ -198,32 +433,100 @@ const BlockSpec& integrator_block() {
       "integrator", "the integrator", "integrators",
       "How the equations of motion are integrated.",
       {
-          choice("method", {"rk4"}, "rk4: the report's fixed mesh, one mesh per stage.").defaults_to_text("rk4"),
+          choice("method", integrator_choices(),
+                 "rk4: the report's fixed mesh, one mesh per stage; dopri5: adaptive Dormand-Prince 5(4) with error "
+                 "control, never stepping across a discontinuity.")
+              .defaults_to_text("rk4"),
+          boolean("split_at_events",
+                  "rk4: end steps on every discontinuity of the right-hand side (tilt window edges, atmosphere layer "
+                  "edges, Mach branch points), keeping the mesh's fourth order. dopri5 always does.")
+              .defaults_to_boolean(false),
+          quantity("tolerance", Kind::dimensionless,
+                   "dopri5: the error allowed per step, relative and absolute (in m, m/s and rad), from 1e-14 to "
+                   "1e-2.")
+              .defaults_to(1e-10),
+          quantity("output_step", Kind::time, "dopri5: trajectory rows every output_step from launch, from the dense "
+                                              "output (with each stage's start and end).")
+              .defaults_by("a row at every accepted step"),
       },
       {}, {}, {}};
   return spec;
 }
 
+const BlockSpec& pitch_over_block() {
+  static const BlockSpec spec{
+      "pitch_over", "a pitch-over", "pitch-overs",
+      "Vertical rise from launch, then at the given altitude or time the flight-path angle is set once to "
+      "flight_path_angle: the classic gravity-turn start (alpha = 0 after it, unless a tilt window says otherwise).",
+      {
+          quantity("altitude", Kind::length, "Pitch over when the vertical rise reaches this altitude."),
+          quantity("time", Kind::time, "Pitch over at this time from launch."),
+          quantity("flight_path_angle", Kind::angle, "The flight-path angle set, between 0 and 90 deg.").required(),
+      },
+      {"altitude", "time"}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& launch_block() {
+  static const BlockSpec spec{
+      "launch", "the launch", "launches",
+      "How the flight starts: t = 0, v = 0, psi = pi/2, altitude and range 0, then optionally a pitch-over.",
+      {
+          block("pitch_over", pitch_over_block(), "The gravity-turn start.")
+              .defaults_by("none: psi stays pi/2 until a tilt window turns the vehicle"),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+// goal_tolerance for several goals: one per goal key, each of that goal's kind.
+const BlockSpec& goal_tolerances_block() {
+  static const BlockSpec spec = [] {
+    std::vector<FieldSpec> fields;
+    // The field table keeps string_views: the default's words must outlive it.
+    static std::vector<std::string> default_words;
+    default_words.reserve(goals().size());
+    for (const auto& g : goals()) {
+      default_words.push_back(fmt::format("{} {}", g.default_tolerance, units::info(g.unit).units.front().name));
+      fields.push_back(quantity(g.key, g.unit, "How well this goal must hold.").defaults_by(default_words.back()));
+    }
+    return BlockSpec{"goal_tolerances", "goal tolerances", "goal tolerances",
+                     "How well each goal must hold, by the goal's key; a goal not named takes its kind's default.",
+                     std::move(fields), {}, {}, {}};
+  }();
+  return spec;
+}
+
 const BlockSpec& target_block() {
   static const BlockSpec spec = [] {
-    FieldSpec vary = text("vary", "a path to a stage value", "The stage value the secant method adjusts.");
-    vary.pattern = vary_pattern();
-    vary.pattern_words = vary_words();
-    vary.matches = is_vary_path;
+    FieldSpec one_path = text("vary", "a path to a stage value", "One stage value: the secant method, from `guesses`.");
+    one_path.pattern = vary_pattern();
+    one_path.pattern_words = vary_words();
+    one_path.matches = is_vary_path;
+    FieldSpec paths = one_path;
+    paths.type = FieldType::text_list;
+    paths.description = "Several stage values, one goal each: Newton's method, from `start`.";
+    FieldSpec vary = either("vary", {std::move(one_path), std::move(paths)},
+                            "The stage value to adjust (a path: the secant method), or the values (a list of paths: "
+                            "Newton's method, as many goals as paths).");
 
-    FieldSpec guesses;
+    FieldSpec varied_value = quantity_of("value", KindFrom::varied_value, "");
+    FieldSpec guesses = quantity_list_of(varied_value, 2,
+                                         "With one path in `vary`: the two trial values that start the secant method, "
+                                         "of the varied value's kind.");
     guesses.key = "guesses";
-    guesses.type = FieldType::quantity_list;
-    guesses.kind_from = KindFrom::varied_value;
-    guesses.count = 2;
-    guesses.description = "The two trial values that start the secant method, of the varied value's kind.";
+    FieldSpec start = quantity_list_of(varied_value, 0,
+                                       "With a list in `vary`: the starting value of each, in its order, each of its "
+                                       "path's kind.");
+    start.key = "start";
 
     std::string tolerance_words;
     std::vector<std::string_view> goal_keys;
     std::vector<FieldSpec> fields = {
         std::move(vary).required(),
-        std::move(guesses).required(),
-        stage_reference("at", "The goal holds at the END of this stage.").defaults_by("the last stage"),
+        std::move(guesses),
+        std::move(start),
+        stage_reference("at", "The goals hold at the END of this stage.").defaults_by("the last stage"),
     };
     for (const auto& g : goals()) {
       goal_keys.push_back(g.key);
@@ -231,18 +534,28 @@ const BlockSpec& target_block() {
       if (!tolerance_words.empty()) tolerance_words += ", ";
       tolerance_words += fmt::format("{} {} for {}", g.default_tolerance, units::info(g.unit).units.front().name, g.key);
     }
-    fields.push_back(quantity_of("tolerance", KindFrom::varied_value,
-                                 "EPS: converged when |x_next - x| < tolerance; of the varied value's kind, SI if bare. "
-                                 "Required: a sensible step depends on the value's scale.")
+    FieldSpec one_tolerance = quantity_of("tolerance", KindFrom::varied_value,
+                                          "EPS: converged when |x_next - x| < tolerance; of the varied value's kind, "
+                                          "SI if bare.");
+    FieldSpec tolerances = quantity_list_of(one_tolerance, 0,
+                                            "With a list in `vary`: one per path, in its order; converged when every "
+                                            "step is below its tolerance.");
+    fields.push_back(either("tolerance", {std::move(one_tolerance), std::move(tolerances)},
+                            "The step that counts as converged, per varied value. Required: a sensible step depends "
+                            "on the value's scale.")
                          .required());
-    fields.push_back(integer("max_iterations", 1, 1000, "Secant updates after the two guesses.").defaults_to_integer(50));
+    fields.push_back(
+        integer("max_iterations", 1, 1000, "Secant updates after the two guesses, or Newton updates.").defaults_to_integer(50));
     static const std::string goal_tolerance_words = tolerance_words;
-    fields.push_back(quantity_of("goal_tolerance", KindFrom::goal,
-                                 "The goal must then hold this well, or the target fails; of the goal's kind.")
+    fields.push_back(either("goal_tolerance",
+                            {quantity_of("goal_tolerance", KindFrom::goal, "Of the goal's kind (one goal)."),
+                             block("goal_tolerance", goal_tolerances_block(), "By goal key (one goal or several).")},
+                            "The goals must then hold this well, or the target fails.")
                          .defaults_by(goal_tolerance_words));
     return BlockSpec{"target", "a target", "targets",
-                     "One goal of the self-correcting mode: vary one stage value until the goal holds at the end of `at`.",
-                     std::move(fields), std::move(goal_keys), {}, {}};
+                     "One step of the self-correcting mode: vary one stage value (the secant method) or several "
+                     "(Newton's method) until as many goals hold at the end of `at`.",
+                     std::move(fields), {}, std::move(goal_keys), {}};
   }();
   return spec;
 }
@@ -252,6 +565,15 @@ BlockSpec expected_value(std::string_view name, std::string_view noun, Kind kind
                                             : quantity_of("value", from, "The expected value, of the kind of its target's `vary`.");
   FieldSpec tolerance = from == KindFrom::fixed ? quantity("tolerance", kind, "Passes when |got - value| <= tolerance.")
                                                 : quantity_of("tolerance", from, "Passes when |got - value| <= tolerance.");
+  if (from == KindFrom::varied_value) {
+    // A target that varies a list expects a list: one value (and tolerance) per path.
+    FieldSpec values = quantity_list_of(value, 0, "For a target that varies a list: one per path, in its order.");
+    value = either("value", {std::move(value), std::move(values)},
+                   "The expected converged value: of the kind of the target's `vary`, a list for a list.");
+    FieldSpec tolerances = quantity_list_of(tolerance, 0, "For a target that varies a list: one per path, in its order.");
+    tolerance = either("tolerance", {std::move(tolerance), std::move(tolerances)},
+                       "Passes when |got - value| <= tolerance; for a list, one or one per path.");
+  }
   return BlockSpec{name, noun, "expected values",
                    "A value passes when |got - value| <= tolerance or <= rel_tolerance * |value|.",
                    {
@@ -268,12 +590,14 @@ const BlockSpec& expected_value_block(Kind kind) {
   static const BlockSpec angle = expected_value("expected_angle", "an expected angle", Kind::angle, KindFrom::fixed);
   static const BlockSpec length = expected_value("expected_length", "an expected length", Kind::length, KindFrom::fixed);
   static const BlockSpec mass = expected_value("expected_mass", "an expected mass", Kind::mass, KindFrom::fixed);
+  static const BlockSpec number = expected_value("expected_number", "an expected number", Kind::dimensionless, KindFrom::fixed);
   switch (kind) {
     case Kind::time: return time;
     case Kind::speed: return speed;
     case Kind::angle: return angle;
     case Kind::length: return length;
     case Kind::mass: return mass;
+    case Kind::dimensionless: return number;
     default: throw std::logic_error("field table: no expected-value block for this kind");
   }
 }
@@ -287,6 +611,25 @@ const BlockSpec& expected_state_block() {
     return BlockSpec{"expected_state", "an expected state", "expected states",
                      "Any of the state's components, each compared with what the flight gives.", std::move(fields), {}, {},
                      {}};
+  }();
+  return spec;
+}
+
+const BlockSpec& expected_injection_block() {
+  static const BlockSpec spec = [] {
+    std::vector<FieldSpec> fields;
+    for (const auto& k : injection_keys()) {
+      fields.push_back(block(k.key, expected_value_block(k.unit), "The expected value of this injection quantity."));
+    }
+    FieldSpec orbit;
+    orbit.key = "orbit";
+    orbit.type = FieldType::choice;
+    orbit.choices = orbit_names();
+    orbit.description = "The expected kind of orbit: closed, suborbital (perigee below the surface) or escape.";
+    fields.push_back(std::move(orbit));
+    return BlockSpec{"expected_injection", "an expected injection", "expected injections",
+                     "The summary's `injection` (the first launch azimuth), each key without its unit suffix.",
+                     std::move(fields), {}, {}, {}};
   }();
   return spec;
 }
@@ -307,9 +650,47 @@ const BlockSpec& expect_block() {
             block_list("targets", expected_target, 0, "targets[i] is the converged value expected of targets[i]."),
             block("final", expected_state_block(), "The state expected at the end of the last stage."),
             std::move(stages),
-            choice("status", {"ok", "failed"}, "failed: the mission is expected to fail.").defaults_to_text("ok"),
+            block("injection", expected_injection_block(), "The injection expected (needs a launch_site)."),
+            choice("status", status_choices(), "failed: the mission is expected to fail.").defaults_to_text("ok"),
             text("reason", "a string", "With status: failed, a substring the failure's reason must contain.")
                 .defaults_to_text(""),
+            block("capability", expected_value_block(Kind::mass), "The payload capability expected."),
+        },
+        {}, {}, {}};
+  }();
+  return spec;
+}
+
+const BlockSpec& azimuth_range_block() {
+  static const BlockSpec spec{
+      "azimuth_range", "an azimuth range", "azimuth ranges",
+      "Launch azimuths from + i step up to to: n = floor((to - from)/step + 1e-9) + 1 points.",
+      {
+          quantity("from", Kind::angle, "The first launch azimuth.").required(),
+          quantity("to", Kind::angle, "The last launch azimuth, if the steps reach it.").required(),
+          quantity("step", Kind::angle, "The spacing, greater than 0.").required(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& launch_site_block() {
+  static const BlockSpec spec = [] {
+    FieldSpec one = quantity("azimuth", Kind::angle, "One launch azimuth.");
+    FieldSpec list = quantity_list_of(one, 0, "Several launch azimuths, in order.");
+    FieldSpec range = block("azimuth", azimuth_range_block(), "A range of launch azimuths.");
+    return BlockSpec{
+        "launch_site", "a launch site", "launch sites",
+        "Where the flight starts on the rotating Earth: the final state corrected for the rotation (Eq. 25-26) and "
+        "the orbit it enters, in the summary's `injection` and injection-table.csv.",
+        {
+            quantity("latitude", Kind::angle, "L0, the launch latitude, -90 deg to 90 deg.").required(),
+            either("azimuth", {std::move(one), std::move(list), std::move(range)},
+                   "a0, the launch azimuth from north through east: one, a list, or a range {from, to, step}; "
+                   "the first is the summary's `injection`, every one a row of injection-table.csv.")
+                .required(),
+            stage_reference("rotation_stage", "y1 of Eq. (25) is the altitude at the END of this stage.")
+                .defaults_by("the first stage"),
         },
         {}, {}, {}};
   }();
@@ -333,8 +714,16 @@ const BlockSpec& mission_block() {
             text("description", "a string", "Free text.").defaults_to_text(""),
             block("environment", environment_block(), "The Earth model.").defaults_by("the report's"),
             block("integrator", integrator_block(), "The integration method.").defaults_by("rk4"),
+            block("launch", launch_block(), "How the flight starts.").defaults_by("the report's vertical start"),
+            block("vehicle", vehicle_block(), "The vehicle described physically (Table 6); the stages of motion "
+                                              "are then derived from it.")
+                .defaults_by("none: the stages of motion give their masses, flows and thrusts"),
             block_list("stages", stage_block(), 1, "The stages of motion, in flight order.").required(),
             block_list("targets", target_block(), 0, "The self-correcting mode's targets, solved in order.")
+                .defaults_by("none"),
+            block("launch_site", launch_site_block(), "The launch site on the rotating Earth (Eq. 25-26).")
+                .defaults_by("none (no injection)"),
+            block("capability", capability_block(), "Solve for the largest payload that still reaches a goal.")
                 .defaults_by("none"),
             block("expect", expect_block(), "What `ascent check` compares.").defaults_by("nothing is checked"),
         },
@@ -345,8 +734,36 @@ const BlockSpec& mission_block() {
 
 const std::vector<std::string_view>& section_names() {
   static const std::vector<std::string_view> names = {"name",   "description", "environment", "integrator", "stages",
-                                                      "targets", "expect",     "launch",      "launch_site", "vehicle"};
+                                                      "targets", "expect",     "launch",      "launch_site", "vehicle",
+                                                      "capability"};
   return names;
+}
+
+const std::vector<Choice<AtmosphereModel>>& atmosphere_choices() {
+  static const std::vector<Choice<AtmosphereModel>> choices = {
+      {"rally6", AtmosphereModel::rally6},           {"vacuum", AtmosphereModel::vacuum},
+      {"us1976", AtmosphereModel::us1976},           {"exponential", AtmosphereModel::exponential},
+      {"table", AtmosphereModel::table}};
+  return choices;
+}
+
+const std::vector<Choice<AerodynamicsModel>>& aerodynamics_choices() {
+  static const std::vector<Choice<AerodynamicsModel>> choices = {{"rally6", AerodynamicsModel::rally6},
+                                                                 {"none", AerodynamicsModel::none},
+                                                                 {"constant", AerodynamicsModel::constant},
+                                                                 {"table", AerodynamicsModel::table}};
+  return choices;
+}
+
+const std::vector<Choice<IntegratorMethod>>& integrator_choices() {
+  static const std::vector<Choice<IntegratorMethod>> choices = {{"rk4", IntegratorMethod::rk4},
+                                                                {"dopri5", IntegratorMethod::dopri5}};
+  return choices;
+}
+
+const std::vector<Choice<bool>>& status_choices() {
+  static const std::vector<Choice<bool>> choices = {{"ok", false}, {"failed", true}};
+  return choices;
 }
 
 const std::vector<VariedField>& varied_fields() {
@@ -399,12 +816,90 @@ const GoalSpec& goal_spec(GoalKind goal) {
   throw std::logic_error("field table: a goal kind without a key");
 }
 
+const std::vector<CapabilityConditionSpec>& capability_conditions() {
+  static const std::vector<CapabilityConditionSpec> specs = {
+      {"min_perigee_altitude", CapabilityCondition::perigee_altitude, Kind::length,
+       "The condition: the orbit through the final state has at least this perigee altitude (with a launch_site, "
+       "the inertial orbit; else the stationary-Earth one)."},
+      {"min_inertial_speed", CapabilityCondition::inertial_speed, Kind::speed,
+       "The condition: at least this inertial speed at the final state (with a launch_site, corrected for the "
+       "Earth's rotation; else the stationary-Earth speed)."},
+  };
+  return specs;
+}
+
+const CapabilityConditionSpec& capability_condition_spec(CapabilityCondition condition) {
+  for (const auto& c : capability_conditions()) {
+    if (c.condition == condition) return c;
+  }
+  throw std::logic_error("field table: a capability condition without a key");
+}
+
 const std::vector<StateKeySpec>& state_keys() {
   static const std::vector<StateKeySpec> keys = {
-      {"time", Kind::time},     {"speed", Kind::speed}, {"flight_path_angle", Kind::angle},
-      {"altitude", Kind::length}, {"range", Kind::length}, {"mass", Kind::mass},
+      {"time", Kind::time, &ExpectedState::time},
+      {"speed", Kind::speed, &ExpectedState::speed},
+      {"flight_path_angle", Kind::angle, &ExpectedState::flight_path_angle},
+      {"altitude", Kind::length, &ExpectedState::altitude},
+      {"range", Kind::length, &ExpectedState::range},
+      {"mass", Kind::mass, &ExpectedState::mass},
   };
   return keys;
+}
+
+const BlockSpec* model_variant(const FieldSpec& field, std::string_view name) {
+  for (const BlockSpec* v : field.variants) {
+    if (v->fields.front().choices.front() == name) return v;
+  }
+  return nullptr;
+}
+
+const std::vector<InjectionKeySpec>& injection_keys() {
+  static const std::vector<InjectionKeySpec> keys = {
+      {"inertial_speed", Kind::speed, &ExpectedInjection::inertial_speed},
+      {"inertial_flight_path_angle", Kind::angle, &ExpectedInjection::inertial_flight_path_angle},
+      {"inertial_azimuth", Kind::angle, &ExpectedInjection::inertial_azimuth},
+      {"inclination", Kind::angle, &ExpectedInjection::inclination},
+      {"semi_major_axis", Kind::length, &ExpectedInjection::semi_major_axis},
+      {"eccentricity", Kind::dimensionless, &ExpectedInjection::eccentricity},
+      {"perigee_altitude", Kind::length, &ExpectedInjection::perigee_altitude},
+      {"apogee_altitude", Kind::length, &ExpectedInjection::apogee_altitude},
+      {"period", Kind::time, &ExpectedInjection::period},
+  };
+  return keys;
+}
+
+const std::vector<std::string_view>& orbit_names() {
+  static const std::vector<std::string_view> names = {"closed", "suborbital", "escape"};
+  return names;
+}
+
+std::size_t azimuth_range_count(double from, double to, double step) {
+  if (!(step > 0.0) || !(to >= from)) return 0;
+  const double n = std::floor((to - from) / step + 1e-9) + 1.0;
+  return n < 1e15 ? static_cast<std::size_t>(n) : static_cast<std::size_t>(1e15);
+}
+
+namespace {
+// The shape of value a field type takes.
+enum class Shape { scalar, list, mapping };
+Shape shape_of(FieldType type) {
+  switch (type) {
+    case FieldType::quantity_list:
+    case FieldType::text_list:
+    case FieldType::block_list: return Shape::list;
+    case FieldType::block:
+    case FieldType::block_map: return Shape::mapping;
+    default: return Shape::scalar;
+  }
+}
+}  // namespace
+
+const FieldSpec* alternative_for(const FieldSpec& either, FieldType shape_of_value) {
+  for (const auto& alternative : either.alternatives) {
+    if (shape_of(alternative.type) == shape_of(shape_of_value)) return &alternative;
+  }
+  return nullptr;
 }
 
 const FieldSpec* BlockSpec::field(std::string_view key) const {
@@ -434,6 +929,24 @@ std::string expected_text(const BlockSpec& block) {
   return std::string(block.noun) + ": a mapping with keys " + block.key_list();
 }
 
+namespace {
+// A text field's words with `noun` first: "a stage id matching ...".
+std::string text_words(const FieldSpec& field, std::string_view noun) {
+  std::string out(noun);
+  if (!field.pattern_words.empty()) {
+    out += ": " + field.pattern_words;
+  } else if (!field.pattern.empty()) {
+    out += " matching " + field.pattern.substr(1, field.pattern.size() - 2);  // without ^ and $
+  }
+  if (!field.excluded.empty()) {
+    out += ", not one of";
+    for (std::size_t i = 0; i < field.excluded.size(); ++i) out += (i ? ", " : " ") + std::string(field.excluded[i]);
+  }
+  if (field.max_length > 0) out += fmt::format(", at most {} characters", field.max_length);
+  return out;
+}
+}  // namespace
+
 std::string expected_text(const FieldSpec& field) {
   const auto quantity_text = [&] {
     switch (field.kind_from) {
@@ -447,23 +960,19 @@ std::string expected_text(const FieldSpec& field) {
     case FieldType::quantity:
       return quantity_text();
     case FieldType::quantity_list:
+      if (field.count == 0) return fmt::format("a list of one or more values, each {}", quantity_text());
       return fmt::format("a list of {} values, each {}", field.count, quantity_text());
-    case FieldType::integer:
-      return fmt::format("an integer from {} to {}", field.minimum, field.maximum);
-    case FieldType::text: {
-      std::string out(field.noun);
-      if (!field.pattern_words.empty()) {
-        out += ": " + field.pattern_words;
-      } else if (!field.pattern.empty()) {
-        out += " matching " + field.pattern.substr(1, field.pattern.size() - 2);  // without ^ and $
-      }
-      if (!field.excluded.empty()) {
-        out += ", not one of";
-        for (std::size_t i = 0; i < field.excluded.size(); ++i) out += (i ? ", " : " ") + std::string(field.excluded[i]);
-      }
-      if (field.max_length > 0) out += fmt::format(", at most {} characters", field.max_length);
+    case FieldType::text_list:
+      return "a list of one or more, each " + text_words(field, field.noun);
+    case FieldType::either: {
+      std::string out;
+      for (const auto& alternative : field.alternatives) out += (out.empty() ? "" : ", or ") + expected_text(alternative);
       return out;
     }
+    case FieldType::integer:
+      return fmt::format("an integer from {} to {}", field.minimum, field.maximum);
+    case FieldType::text:
+      return text_words(field, field.noun);
     case FieldType::choice: {
       std::string out = "one of";
       for (std::size_t i = 0; i < field.choices.size(); ++i) out += (i ? ", " : " ") + std::string(field.choices[i]);
@@ -477,6 +986,18 @@ std::string expected_text(const FieldSpec& field) {
                          field.block->key_list());
     case FieldType::block_map:
       return fmt::format("a mapping from {} to {}", field.noun, expected_text(*field.block));
+    case FieldType::boolean:
+      return "true or false";
+    case FieldType::model: {
+      std::string out = "one of";
+      for (std::size_t i = 0; i < field.choices.size(); ++i) out += (i ? ", " : " ") + std::string(field.choices[i]);
+      for (const BlockSpec* v : field.variants) {
+        out += ", or a mapping {model: " + std::string(v->fields.front().choices.front());
+        for (std::size_t i = 1; i < v->fields.size(); ++i) out += ", " + std::string(v->fields[i].key);
+        out += "}";
+      }
+      return out;
+    }
   }
   throw std::logic_error("field table: unknown field type");
 }

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,13 +19,18 @@ namespace ascent::loader {
 
 enum class FieldType {
   quantity,       // a number of a kind (see KindFrom)
-  quantity_list,  // exactly `count` such numbers
+  quantity_list,  // exactly `count` such numbers; `count` 0: one or more
   integer,        // from `minimum` to `maximum`
   text,           // a string matching `pattern`, if any
+  text_list,      // one or more such strings
   choice,         // one of `choices`
   block,          // a mapping described by `block`
   block_list,     // a list of such mappings
   block_map,      // a mapping from keys matching `pattern` to such mappings
+  either,         // one of `alternatives` (same key), chosen by the value's shape: a scalar, a
+                  // list or a mapping; at most one alternative of each shape
+  boolean,        // true or false (YAML 1.2: not yes/no/on/off)
+  model,          // one of `choices`, or a mapping whose `model` key names one of `variants`
 };
 
 // Where a quantity's kind comes from. Most fields fix it; a target's guesses and tolerance (and
@@ -45,6 +51,7 @@ struct FieldSpec {
   std::optional<double> default_number;
   std::optional<std::int64_t> default_integer;
   std::optional<std::string_view> default_text;
+  std::optional<bool> default_boolean;
   std::string_view default_words;
 
   units::Kind unit = units::Kind::dimensionless;  // quantity, quantity_list with KindFrom::fixed
@@ -61,6 +68,9 @@ struct FieldSpec {
   std::vector<std::string_view> choices;          // choice
   std::size_t min_items = 0;                      // block_list
   const BlockSpec* block = nullptr;               // block, block_list, block_map
+  std::vector<FieldSpec> alternatives;            // either
+  // model: the mappings, each a block whose first field is `model`, a choice of its one name.
+  std::vector<const BlockSpec*> variants;
 
   FieldSpec&& required() && {
     is_required = true;
@@ -76,6 +86,10 @@ struct FieldSpec {
   }
   FieldSpec&& defaults_to_text(std::string_view value) && {
     default_text = value;
+    return std::move(*this);
+  }
+  FieldSpec&& defaults_to_boolean(bool value) && {
+    default_boolean = value;
     return std::move(*this);
   }
   FieldSpec&& defaults_by(std::string_view words) && {
@@ -99,6 +113,9 @@ struct BlockSpec {
   std::string key_list() const;  // "id, duration, initial_mass, ..."
 };
 
+// A model field's mapping named `name` (by its `model` key), or null.
+const BlockSpec* model_variant(const FieldSpec& field, std::string_view name);
+
 // The root of a mission file.
 const BlockSpec& mission_block();
 
@@ -115,6 +132,35 @@ const std::vector<VariedField>& varied_fields();
 units::Kind varied_kind(StageField field);
 std::string_view varied_suffix(StageField field);
 
+// The names a choice field takes, each with the settings value it binds to: the table's choices
+// and binding both read these, so a name cannot be offered without meaning something.
+template <class Value>
+struct Choice {
+  std::string_view name;
+  Value value;
+};
+const std::vector<Choice<AtmosphereModel>>& atmosphere_choices();
+const std::vector<Choice<AerodynamicsModel>>& aerodynamics_choices();
+const std::vector<Choice<IntegratorMethod>>& integrator_choices();
+const std::vector<Choice<bool>>& status_choices();  // expect.status: true when a failure is expected
+
+// A choice's value by its name (the walker lets only the table's names through), and back.
+template <class Value>
+Value value_named(const std::vector<Choice<Value>>& choices, std::string_view name) {
+  for (const auto& c : choices) {
+    if (c.name == name) return c.value;
+  }
+  throw std::logic_error("loader: " + std::string(name) + " is not a choice of the table");
+}
+
+template <class Value>
+std::string_view name_of(const std::vector<Choice<Value>>& choices, Value value) {
+  for (const auto& c : choices) {
+    if (c.value == value) return c.name;
+  }
+  throw std::logic_error("loader: a settings value no choice names");
+}
+
 // A target's goal keys: the state at the end of its `at` stage they constrain.
 struct GoalSpec {
   std::string_view key;
@@ -125,12 +171,39 @@ struct GoalSpec {
 const std::vector<GoalSpec>& goals();
 const GoalSpec& goal_spec(GoalKind goal);
 
+// The payload capability's condition keys: what each bounds from below at the final state.
+struct CapabilityConditionSpec {
+  std::string_view key;
+  CapabilityCondition condition;
+  units::Kind unit;
+  std::string_view description;
+};
+const std::vector<CapabilityConditionSpec>& capability_conditions();
+const CapabilityConditionSpec& capability_condition_spec(CapabilityCondition condition);
+
 // The keys of a state that `expect.final` and `expect.stages.<id>` may check.
 struct StateKeySpec {
   std::string_view key;
   units::Kind unit;
+  std::optional<ExpectedValue> ExpectedState::*member;  // where binding puts it
 };
 const std::vector<StateKeySpec>& state_keys();
+
+// The keys `expect.injection` may check (the summary's `injection` keys without their unit
+// suffix, as quantities), `orbit` aside.
+struct InjectionKeySpec {
+  std::string_view key;
+  units::Kind unit;
+  std::optional<ExpectedValue> ExpectedInjection::*member;  // where binding puts it
+};
+const std::vector<InjectionKeySpec>& injection_keys();
+const std::vector<std::string_view>& orbit_names();  // closed, suborbital, escape
+
+// How many points the azimuth range {from, to, step} has: floor((to - from)/step + 1e-9) + 1, the
+// sweep's rule; 0 when step is not positive or to lies before from.
+std::size_t azimuth_range_count(double from, double to, double step);
+// The shape of a value an `either` field holds, to pick its alternative: scalar, list or mapping.
+const FieldSpec* alternative_for(const FieldSpec& either, FieldType shape_of_value);
 
 // What a field takes, for messages: "a time: a number in s or ...", "an integer from 1 to 1000000".
 std::string expected_text(const FieldSpec& field);

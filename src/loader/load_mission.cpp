@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/node/impl.h>
 
 #include "loader/bind.h"
@@ -72,7 +73,16 @@ MissionSettings load_mission_text(std::string_view text, const std::string& sour
     throw InputError(InputError::Kind::syntax, source_name, second.line, second.column, "",
                      "a second YAML document", "one mission per file");
   }
-  const Checked mission = walk_mission(documents.front(), file, sets);
+  const Checked mission = [&] {
+    try {
+      return walk_mission(documents.front(), file, sets);
+    } catch (const YAML::Exception& e) {
+      // The walker reads nodes only in ways that do not throw; should one still, it is bad input.
+      const Place where = file.place(e.mark);
+      throw InputError(InputError::Kind::syntax, source_name, where.line, where.column, "", "invalid YAML (" + e.msg + ")",
+                       "a YAML 1.2 document");
+    }
+  }();
   MissionSettings settings = bind_mission(mission, source_name);
   check_mission(settings, mission);
   return settings;

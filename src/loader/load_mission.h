@@ -51,6 +51,12 @@ MissionSettings load_mission_file(const std::string& path, const std::vector<Ove
 MissionSettings load_mission_text(std::string_view text, const std::string& source_name,
                                   const std::vector<Override>& overrides = {});
 
+// `text` read as the value of a mission's environment.atmosphere (a model's name, or an inline
+// YAML mapping such as `{model: exponential, density: 1.225, scale_height: 7.5 km}`), into the
+// report's environment otherwise; a table file is read relative to the working directory.
+// Throws InputError naming `source_name` and the path `atmosphere`.
+EnvironmentSettings load_atmosphere_text(std::string_view text, const std::string& source_name);
+
 // The JSON Schema (draft 7) of the mission shape, generated from the loader's own field table.
 std::string mission_schema_json();
 

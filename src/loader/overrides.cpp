@@ -67,7 +67,8 @@ void Overrides::check_all_taken() const {
     if (e.taken) continue;
     std::string expected =
         "a path to a value of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, integrator.FIELD, "
-        "targets.N.FIELD (N from 1), name or description";
+        "targets.N.FIELD (N from 1), vehicle.payload, vehicle.STAGE_ID.FIELD, capability.FIELD, "
+        "name or description";
     if (const auto guess = nearest(e.path, known_paths_)) expected += " (did you mean " + *guess + "?)";
     // The path goes into `found`, quoted: it is the user's text, not a path of the mission.
     throw InputError(InputError::Kind::shape, "--set", 0, 0, "",

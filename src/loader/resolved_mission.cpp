@@ -9,6 +9,7 @@
 #include "loader/field_table.h"
 #include "loader/load_mission.h"
 #include "output/json_writer.h"
+#include "vehicle/derive_stages.h"
 
 namespace ascent {
 
@@ -64,7 +65,7 @@ Checked expected_value(const ExpectedValue& v) {
 Checked expected_state(const ExpectedState& state) {
   Checked c = block({});
   for (const auto& k : loader::state_keys()) {
-    if (const auto& v = state.*loader::expected_state_member(k.key)) c.members.emplace_back(k.key, expected_value(*v));
+    if (const auto& v = state.*k.member) c.members.emplace_back(k.key, expected_value(*v));
   }
   return c;
 }
@@ -88,29 +89,178 @@ Checked stage(const StageSettings& s) {
   return c;
 }
 
+// The secant form as it was written (one path, two guesses, one tolerance and goal tolerance);
+// Newton's with lists and goal tolerances by goal key.
 Checked target(const TargetSettings& t, const MissionSettings& m) {
-  const std::string& varied_stage = m.stages.at(t.vary.stage_index).id;
-  return block({
-      {"vary", text(varied_stage + "." + std::string(loader::varied_suffix(t.vary.field)))},
-      {"guesses", list({number(t.first_guess), number(t.second_guess)})},
-      {"at", text(m.stages.at(t.at_stage_index).id)},
-      {std::string(loader::goal_spec(t.goal).key), number(t.goal_value)},
-      {"tolerance", number(t.tolerance)},
-      {"max_iterations", integer(t.max_iterations)},
-      {"goal_tolerance", number(t.goal_tolerance)},
-  });
+  std::vector<Checked> paths, starts, tolerances;
+  for (const TargetVariable& v : t.vary) {
+    paths.push_back(text(m.stages.at(v.parameter.stage_index).id + "." + std::string(loader::varied_suffix(v.parameter.field))));
+    starts.push_back(number(v.start));
+    tolerances.push_back(number(v.tolerance));
+  }
+  const bool secant = t.method == TargetMethod::secant;
+  Checked c = block({{"vary", secant ? paths.front() : list(std::move(paths))}});
+  if (secant) {
+    c.members.emplace_back("guesses", list({number(t.vary.front().start), number(t.second_guess)}));
+  } else {
+    c.members.emplace_back("start", list(std::move(starts)));
+  }
+  c.members.emplace_back("at", text(m.stages.at(t.at_stage_index).id));
+  Checked goal_tolerances = block({});
+  for (const TargetGoal& g : t.goals) {
+    const std::string key(loader::goal_spec(g.kind).key);
+    c.members.emplace_back(key, number(g.value));
+    goal_tolerances.members.emplace_back(key, number(g.tolerance));
+  }
+  c.members.emplace_back("tolerance", secant ? tolerances.front() : list(std::move(tolerances)));
+  c.members.emplace_back("max_iterations", integer(t.max_iterations));
+  c.members.emplace_back("goal_tolerance", secant ? number(t.goals.front().tolerance) : std::move(goal_tolerances));
+  return c;
+}
+
+// One value (secant) or lists of one per path (Newton's).
+Checked expected_target(const ExpectedTarget& e, const TargetSettings& t) {
+  if (t.method == TargetMethod::secant) return expected_value(e.values.front());
+  std::vector<Checked> values, tolerances;
+  for (const ExpectedValue& v : e.values) {
+    values.push_back(number(v.value));
+    if (v.tolerance) tolerances.push_back(number(*v.tolerance));
+  }
+  Checked c = block({{"value", list(std::move(values))}});
+  if (!tolerances.empty()) c.members.emplace_back("tolerance", list(std::move(tolerances)));
+  if (e.values.front().rel_tolerance) c.members.emplace_back("rel_tolerance", number(*e.values.front().rel_tolerance));
+  return c;
+}
+
+Checked launch_site(const LaunchSiteSettings& s, const MissionSettings& m) {
+  Checked azimuth;
+  switch (s.azimuth_form) {
+    case AzimuthForm::value: azimuth = number(s.azimuths_rad.front()); break;
+    case AzimuthForm::list: {
+      std::vector<Checked> items;
+      for (double a : s.azimuths_rad) items.push_back(number(a));
+      azimuth = list(std::move(items));
+      break;
+    }
+    case AzimuthForm::range:
+      azimuth = block({{"from", number(s.azimuth_from_rad)}, {"to", number(s.azimuth_to_rad)}, {"step", number(s.azimuth_step_rad)}});
+      break;
+  }
+  return block({{"latitude", number(s.latitude_rad)},
+                {"azimuth", std::move(azimuth)},
+                {"rotation_stage", text(m.stages.at(s.rotation_stage_index).id)}});
+}
+
+Checked expected_injection(const ExpectedInjection& e) {
+  Checked c = block({});
+  for (const auto& k : loader::injection_keys()) {
+    if (const auto& v = e.*k.member) c.members.emplace_back(k.key, expected_value(*v));
+  }
+  if (e.orbit) c.members.emplace_back("orbit", text(*e.orbit));
+  return c;
 }
 
 Checked expect(const ExpectSettings& e, const MissionSettings& m) {
   std::vector<Checked> targets;
-  for (const auto& v : e.targets) targets.push_back(expected_value(v));
+  for (std::size_t i = 0; i < e.targets.size(); ++i) targets.push_back(expected_target(e.targets[i], m.targets.at(i)));
   Checked c = block({{"targets", list(std::move(targets))}});
   if (e.final) c.members.emplace_back("final", expected_state(*e.final));
   Checked stages = block({});
   for (const auto& s : e.stages) stages.members.emplace_back(m.stages.at(s.stage_index).id, expected_state(s.state));
   c.members.emplace_back("stages", std::move(stages));
-  c.members.emplace_back("status", text(e.expect_failure ? "failed" : "ok"));
+  if (e.injection) c.members.emplace_back("injection", expected_injection(*e.injection));
+  c.members.emplace_back("status", text(loader::name_of(loader::status_choices(), e.expect_failure)));
   if (e.expect_failure) c.members.emplace_back("reason", text(e.reason_substring));
+  if (e.capability) c.members.emplace_back("capability", expected_value(*e.capability));
+  return c;
+}
+
+// The vehicle as given, with the ignition masses it derives (Table 6's M0) written out.
+Checked vehicle(const VehicleSettings& v) {
+  std::vector<Checked> stages;
+  for (std::size_t k = 0; k < v.stages.size(); ++k) {
+    const VehicleStageSettings& s = v.stages[k];
+    Checked c = block({
+        {"id", text(s.id)},
+        {"ignition_mass", number(vehicle_ignition_mass_kg(v, k))},
+        {"stage_mass", number(s.stage_mass_kg)},
+        {"propellant_mass", number(s.propellant_mass_kg)},
+        {"vacuum_thrust", number(s.vacuum_thrust_n)},
+        {"thrust_ratio", number(s.thrust_ratio)},
+        {"diameter", number(s.diameter_m)},
+        {"jettison_mass", number(s.jettison_mass_kg)},
+    });
+    if (s.specific_impulse_s) c.members.emplace_back("isp", number(*s.specific_impulse_s));
+    if (s.mass_flow_kg_s) c.members.emplace_back("mass_flow", number(*s.mass_flow_kg_s));
+    stages.push_back(std::move(c));
+  }
+  return block({{"payload", number(v.payload_kg)}, {"stages", list(std::move(stages))}});
+}
+
+// A stage of motion's use of the vehicle, beside the values derived from it.
+void add_motion_plan(Checked& stage, const MotionStagePlan& plan, const VehicleSettings& v) {
+  if (plan.burns) stage.members.emplace_back("vehicle_stage", text(v.stages.at(*plan.burns).id));
+  if (plan.drops) stage.members.emplace_back("drop", text(v.stages.at(*plan.drops).id));
+}
+
+Checked capability(const CapabilitySettings& c) {
+  return block({
+      {"maximize", text("vehicle.payload")},
+      {"bracket", list({number(c.lower_payload_kg), number(c.upper_payload_kg)})},
+      {std::string(loader::capability_condition_spec(c.condition).key), number(c.minimum)},
+      {"tolerance", number(c.tolerance_kg)},
+  });
+}
+
+Checked boolean(bool value) {
+  Checked c;
+  c.type = Checked::Type::boolean;
+  c.boolean = value;
+  return c;
+}
+
+// environment.atmosphere: a plain name, or the mapping of a model with parameters.
+Checked atmosphere(const EnvironmentSettings& env) {
+  const std::string_view name = loader::name_of(loader::atmosphere_choices(), env.atmosphere);
+  switch (env.atmosphere) {
+    case AtmosphereModel::exponential:
+      return block({{"model", text(name)},
+                    {"density", number(env.exponential_atmosphere.density_kg_m3)},
+                    {"scale_height", number(env.exponential_atmosphere.scale_height_m)}});
+    case AtmosphereModel::table: return block({{"model", text(name)}, {"file", text(env.atmosphere_table_file)}});
+    default: return text(name);
+  }
+}
+
+Checked aerodynamics(const EnvironmentSettings& env) {
+  const std::string_view name = loader::name_of(loader::aerodynamics_choices(), env.aerodynamics);
+  switch (env.aerodynamics) {
+    case AerodynamicsModel::constant:
+      return block({{"model", text(name)},
+                    {"drag_coefficient", number(env.constant_aerodynamics.drag_coefficient)},
+                    {"lift_slope", number(env.constant_aerodynamics.lift_slope_per_rad)}});
+    case AerodynamicsModel::table: return block({{"model", text(name)}, {"file", text(env.aerodynamics_table_file)}});
+    default: return text(name);
+  }
+}
+
+Checked integrator(const IntegratorSettings& s) {
+  Checked c = block({{"method", text(loader::name_of(loader::integrator_choices(), s.method))},
+                     {"split_at_events", boolean(s.split_at_events)},
+                     {"tolerance", number(s.tolerance)}});
+  if (s.output_step_s) c.members.emplace_back("output_step", number(*s.output_step_s));
+  return c;
+}
+
+Checked launch(const LaunchSettings& s) {
+  Checked c = block({});
+  if (s.pitch_over) {
+    Checked p = block({});
+    if (s.pitch_over->altitude_m) p.members.emplace_back("altitude", number(*s.pitch_over->altitude_m));
+    if (s.pitch_over->time_s) p.members.emplace_back("time", number(*s.pitch_over->time_s));
+    p.members.emplace_back("flight_path_angle", number(s.pitch_over->flight_path_angle_rad));
+    c.members.emplace_back("pitch_over", std::move(p));
+  }
   return c;
 }
 
@@ -118,6 +268,9 @@ Checked mission(const MissionSettings& m) {
   const EnvironmentSettings& env = m.environment;
   std::vector<Checked> stages;
   for (const auto& s : m.stages) stages.push_back(stage(s));
+  if (m.vehicle) {
+    for (std::size_t i = 0; i < stages.size(); ++i) add_motion_plan(stages[i], m.vehicle->motion.at(i), *m.vehicle);
+  }
   std::vector<Checked> targets;
   for (const auto& t : m.targets) targets.push_back(target(t, m));
   Checked c = block({
@@ -127,24 +280,39 @@ Checked mission(const MissionSettings& m) {
                           {"gravitational_parameter", number(env.gravitational_parameter_m3_s2)},
                           {"earth_radius", number(env.earth_radius_m)},
                           {"sea_level_pressure", number(env.sea_level_pressure_pa)},
-                          {"atmosphere", text(loader::choice_name(env.atmosphere))},
-                          {"aerodynamics", text(loader::choice_name(env.aerodynamics))},
+                          {"atmosphere", atmosphere(env)},
+                          {"aerodynamics", aerodynamics(env)},
                       })},
-      {"integrator", block({{"method", text(loader::choice_name(m.integrator.method))}})},
+      {"integrator", integrator(m.integrator)},
+      {"launch", launch(m.launch)},
       {"stages", list(std::move(stages))},
       {"targets", list(std::move(targets))},
   });
+  if (m.launch_site) c.members.emplace_back("launch_site", launch_site(*m.launch_site, m));
   if (m.expect) c.members.emplace_back("expect", expect(*m.expect, m));
+  if (m.vehicle) c.members.emplace_back("vehicle", vehicle(*m.vehicle));
+  if (m.capability) c.members.emplace_back("capability", capability(*m.capability));
   return c;
 }
 
 void write_block(JsonWriter& out, const Checked& c, const BlockSpec& spec);
 
 void write_value(JsonWriter& out, const Checked& c, const FieldSpec& field) {
+  if (field.type == FieldType::either) {
+    // The alternative of the value's shape (a list, a mapping or a scalar).
+    const FieldType shape = c.type == Checked::Type::list    ? FieldType::quantity_list
+                            : c.type == Checked::Type::block ? FieldType::block
+                                                             : FieldType::quantity;
+    const FieldSpec* alternative = loader::alternative_for(field, shape);
+    if (alternative == nullptr) throw std::logic_error("resolved mission: " + std::string(field.key) + " of no shape it takes");
+    write_value(out, c, *alternative);
+    return;
+  }
   switch (c.type) {
     case Checked::Type::number: out.value(c.number); return;
     case Checked::Type::integer: out.value(c.integer); return;
     case Checked::Type::text: out.value(c.text); return;
+    case Checked::Type::boolean: out.value(c.boolean); return;
     case Checked::Type::list:
       out.begin_array();
       for (const auto& item : c.items) {
@@ -164,6 +332,8 @@ void write_value(JsonWriter& out, const Checked& c, const FieldSpec& field) {
           write_block(out, value, *field.block);
         }
         out.end_object();
+      } else if (field.type == FieldType::model) {
+        write_block(out, c, *loader::model_variant(field, c.member("model")->text));
       } else {
         write_block(out, c, *field.block);
       }

@@ -21,12 +21,18 @@ std::string ref(const BlockSpec& block) { return "#/definitions/" + std::string(
 // The blocks reachable from the root, each once, in the order the table first names them.
 void collect(const BlockSpec& block, std::vector<const BlockSpec*>& out) {
   for (const auto& f : block.fields) {
-    if (f.block == nullptr) continue;
-    bool seen = false;
-    for (const BlockSpec* b : out) seen = seen || b == f.block;
-    if (seen) continue;
-    out.push_back(f.block);
-    collect(*f.block, out);
+    std::vector<const BlockSpec*> below = f.variants;
+    if (f.block != nullptr) below.insert(below.begin(), f.block);
+    for (const auto& alternative : f.alternatives) {  // either: a block among its shapes
+      if (alternative.block != nullptr) below.push_back(alternative.block);
+    }
+    for (const BlockSpec* child : below) {
+      bool seen = false;
+      for (const BlockSpec* b : out) seen = seen || b == child;
+      if (seen) continue;
+      out.push_back(child);
+      collect(*child, out);
+    }
   }
 }
 
@@ -54,6 +60,7 @@ void write_default(JsonWriter& w, const FieldSpec& f) {
   if (f.default_number) w.key("default").value(*f.default_number);
   if (f.default_integer) w.key("default").value(*f.default_integer);
   if (f.default_text) w.key("default").value(*f.default_text);
+  if (f.default_boolean) w.key("default").value(*f.default_boolean);
 }
 
 void write_field(JsonWriter& w, const FieldSpec& f) {
@@ -67,11 +74,24 @@ void write_field(JsonWriter& w, const FieldSpec& f) {
       break;
     case FieldType::quantity_list:
       w.key("type").value("array");
-      w.key("minItems").value(f.count);
-      w.key("maxItems").value(f.count);
+      w.key("minItems").value(f.count == 0 ? 1 : f.count);  // count 0: one or more
+      if (f.count > 0) w.key("maxItems").value(f.count);
       w.key("items").begin_object();
       write_quantity_type(w, f);
       w.end_object();
+      break;
+    case FieldType::text_list:
+      w.key("type").value("array");
+      w.key("minItems").value(1);
+      w.key("items").begin_object().key("type").value("string");
+      if (!f.pattern.empty()) w.key("pattern").value(f.pattern);
+      w.end_object();
+      break;
+    case FieldType::either:
+      // The shapes differ (scalar, list, mapping), so at most one alternative matches: anyOf.
+      w.key("anyOf").begin_array();
+      for (const auto& alternative : f.alternatives) write_field(w, alternative);
+      w.end_array();
       break;
     case FieldType::integer:
       w.key("type").value("integer");
@@ -101,6 +121,18 @@ void write_field(JsonWriter& w, const FieldSpec& f) {
       w.key("type").value("array");
       if (f.min_items > 0) w.key("minItems").value(f.min_items);
       w.key("items").begin_object().key("$ref").value(ref(*f.block)).end_object();
+      break;
+    case FieldType::boolean:
+      w.key("type").value("boolean");
+      break;
+    case FieldType::model:
+      // A name, or one of the mappings (told apart by the enum of their `model` key).
+      w.key("oneOf").begin_array();
+      w.begin_object().key("enum").begin_array();
+      for (auto c : f.choices) w.value(c);
+      w.end_array().end_object();
+      for (const BlockSpec* v : f.variants) w.begin_object().key("$ref").value(ref(*v)).end_object();
+      w.end_array();
       break;
     case FieldType::block_map:
       w.key("type").value("object");

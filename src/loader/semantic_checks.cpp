@@ -6,41 +6,13 @@
 
 #include "loader/bind.h"
 #include "loader/block_reader.h"
+#include "loader/value_checks.h"
 
 namespace ascent::loader {
 
 namespace {
 
 using units::Kind;
-
-// A computed value for a message, in SI: six significant digits, and no exponent for the large
-// numbers masses and forces are (1160414 N reads better than 1.16041e+06 N).
-std::string amount(double value, Kind kind) {
-  const std::string number = std::fabs(value) >= 1e6 && std::fabs(value) < 1e15 ? fmt::format("{:.0f}", value)
-                                                                                 : fmt::format("{:.6g}", value);
-  const auto& units = units::info(kind).units;
-  return units.empty() ? number : number + " " + std::string(units.front().name);
-}
-
-// How a message shows the value at `key`: as written, or the default it took.
-std::string shown(const BlockReader& r, std::string_view key, double value, Kind kind) {
-  if (const Checked* m = r.member(key)) return m->written;
-  return amount(value, kind) + " (the default)";
-}
-
-[[noreturn]] void fail_key(const BlockReader& r, std::string_view key, std::string found, std::string expected) {
-  fail_semantic(r.place_of(key), r.path_of(key), std::move(found), std::move(expected));
-}
-
-void require_positive(const BlockReader& r, std::string_view key, double value, Kind kind) {
-  if (value > 0.0) return;
-  fail_key(r, key, shown(r, key, value, kind), std::string(units::info(kind).noun) + " greater than 0");
-}
-
-void require_not_negative(const BlockReader& r, std::string_view key, double value, Kind kind) {
-  if (value >= 0.0) return;
-  fail_key(r, key, shown(r, key, value, kind), std::string(units::info(kind).noun) + " of 0 or more");
-}
 
 class Checker {
  public:
@@ -58,11 +30,38 @@ class Checker {
       stage_start_s += m_.stages[i].duration_s;
     }
     lift_off();
+    pitch_over_before_tilt();
     for (std::size_t j = 0; j < m_.targets.size(); ++j) target(j);
+    if (m_.launch_site) launch_site();
     if (m_.expect) expect();
   }
 
  private:
+  // A tilt window that opens before a timed pitch-over ends the vertical rise, so the pitch-over
+  // would never happen (flight/pitch_over.h): say so rather than fly something else.
+  void pitch_over_before_tilt() const {
+    const auto& p = m_.launch.pitch_over;
+    if (!p || !p->time_s) return;
+    double stage_start_s = 0.0;
+    for (const StageSettings& s : m_.stages) {
+      if (s.tilt && stage_start_s + s.tilt->start_s < *p->time_s) {
+        const BlockReader pitch = root_.block("launch").block("pitch_over");
+        fail_semantic(pitch.place_of("time"), pitch.path_of("time"),
+                      fmt::format("{} (the tilt window of {} opens at {} s from launch, ending the vertical rise "
+                                  "first)",
+                                  pitch.member("time")->written, s.id, stage_start_s + s.tilt->start_s),
+                      "a pitch-over time before every tilt window opens");
+      }
+      stage_start_s += s.duration_s;
+    }
+  }
+
+  // In the vehicle form, where a burn's thrust is written.
+  BlockReader vehicle_stage_reader(std::size_t k) const {
+    const BlockSpec& vehicle = *mission_block().field("vehicle")->block;
+    return BlockReader(root_.member("vehicle")->member("stages")->items[k], *vehicle.field("stages")->block);
+  }
+
   BlockReader stage_reader(std::size_t i) const {
     return BlockReader(root_.member("stages")->items[i], *mission_block().field("stages")->block);
   }
@@ -122,7 +121,8 @@ class Checker {
         s.initial_mass_kg * m_.environment.gravitational_parameter_m3_s2 / (m_.environment.earth_radius_m * m_.environment.earth_radius_m);
     const double thrust_n = s.vacuum_thrust_n / s.thrust_ratio;
     if (thrust_n > weight_n) return;
-    const BlockReader r = stage_reader(0);
+    const auto burns = m_.vehicle ? m_.vehicle->motion.front().burns : std::nullopt;
+    const BlockReader r = burns ? vehicle_stage_reader(*burns) : stage_reader(0);
     fail_key(r, "vacuum_thrust",
              shown(r, "vacuum_thrust", s.vacuum_thrust_n, Kind::force) +
                  fmt::format(" (a sea-level thrust of {} with thrust_ratio {:.6g})", amount(thrust_n, Kind::force), s.thrust_ratio),
@@ -134,7 +134,9 @@ class Checker {
   void target(std::size_t j) const {
     const TargetSettings& t = m_.targets[j];
     const BlockReader r(root_.member("targets")->items[j], *mission_block().field("targets")->block);
-    const std::size_t varied = t.vary.stage_index;
+    // The first stage any varied value affects: where the target's trials start.
+    std::size_t varied = t.vary.front().parameter.stage_index;
+    for (const TargetVariable& v : t.vary) varied = std::min(varied, v.parameter.stage_index);
     if (t.at_stage_index < varied) {
       fail_key(r, "at", r.member("at")->written,
                fmt::format("a stage at or after {}, the stage targets.{}.vary changes", m_.stages[varied].id, j + 1));
@@ -148,13 +150,43 @@ class Checker {
                              m_.stages[earlier_at].id, i + 1));
       }
     }
-    if (t.first_guess == t.second_guess) {
+    if (t.method == TargetMethod::secant && t.vary.front().start == t.second_guess) {
       fail_semantic(r.member("guesses")->items[1], r.member("guesses")->items[1].written + " (the same as the first)",
                     "two different guesses: the secant method needs two points");
     }
-    const Kind kind = varied_kind(t.vary.field);
-    require_positive(r, "tolerance", t.tolerance, kind);
-    require_positive(r, "goal_tolerance", t.goal_tolerance, goal_spec(t.goal).unit);
+    for (std::size_t k = 0; k < t.vary.size(); ++k) {
+      require_positive_item(r, "tolerance", k, t.vary[k].tolerance, varied_kind(t.vary[k].parameter.field));
+    }
+    const Checked* goal_tolerance = r.member("goal_tolerance");
+    for (const TargetGoal& g : t.goals) {
+      const GoalSpec& spec = goal_spec(g.kind);
+      if (goal_tolerance && goal_tolerance->type == Checked::Type::block) {
+        const Checked* own = goal_tolerance->member(spec.key);
+        if (own && !(g.tolerance > 0.0)) {
+          fail_semantic(*own, own->written, std::string(units::info(spec.unit).noun) + " greater than 0");
+        }
+      } else {
+        require_positive(r, "goal_tolerance", g.tolerance, spec.unit);
+      }
+    }
+  }
+
+  // A key holding one value, or a list of one per item: the k-th must be positive.
+  static void require_positive_item(const BlockReader& r, std::string_view key, std::size_t k, double value, Kind kind) {
+    const Checked* m = r.member(key);
+    if (m == nullptr || m->type != Checked::Type::list) return require_positive(r, key, value, kind);
+    if (value > 0.0) return;
+    fail_semantic(m->items.at(k), m->items.at(k).written, std::string(units::info(kind).noun) + " greater than 0");
+  }
+
+  // L0 is a latitude; the launch azimuths may be any angle (0 to 360 deg or beyond: they are
+  // directions).
+  void launch_site() const {
+    const BlockReader r = root_.block("launch_site");
+    const double latitude = m_.launch_site->latitude_rad;
+    if (!(std::fabs(latitude) <= M_PI / 2 * (1 + 1e-15))) {
+      fail_key(r, "latitude", r.member("latitude")->written, "a latitude from -90 deg to 90 deg");
+    }
   }
 
   static void expected_value(const BlockReader& r, const ExpectedValue& v, Kind kind) {
@@ -164,7 +196,7 @@ class Checker {
 
   static void expected_state(const BlockReader& r, const ExpectedState& state) {
     for (const auto& k : state_keys()) {
-      if (const auto& v = state.*expected_state_member(k.key)) expected_value(r.block(k.key), *v, k.unit);
+      if (const auto& v = state.*k.member) expected_value(r.block(k.key), *v, k.unit);
     }
   }
 
@@ -173,14 +205,26 @@ class Checker {
     const ExpectSettings& e = *m_.expect;
     const BlockSpec& target_spec = *mission_block().field("expect")->block->field("targets")->block;
     for (std::size_t i = 0; i < e.targets.size(); ++i) {
-      expected_value(BlockReader(r.member("targets")->items[i], target_spec), e.targets[i],
-                     varied_kind(m_.targets[i].vary.field));
+      const BlockReader target(r.member("targets")->items[i], target_spec);
+      for (std::size_t k = 0; k < e.targets[i].values.size(); ++k) {
+        const ExpectedValue& v = e.targets[i].values[k];
+        const Kind kind = varied_kind(m_.targets[i].vary[k].parameter.field);
+        if (v.tolerance) require_positive_item(target, "tolerance", k, *v.tolerance, kind);
+        if (v.rel_tolerance) require_positive(target, "rel_tolerance", *v.rel_tolerance, Kind::dimensionless);
+      }
+    }
+    if (e.injection) {
+      const BlockReader injection = r.block("injection");
+      for (const auto& k : injection_keys()) {
+        if (const auto& v = (*e.injection).*k.member) expected_value(injection.block(k.key), *v, k.unit);
+      }
     }
     if (e.final) expected_state(r.block("final"), *e.final);
     const BlockSpec& state_spec = *mission_block().field("expect")->block->field("stages")->block;
     for (std::size_t i = 0; i < e.stages.size(); ++i) {
       expected_state(BlockReader(r.member("stages")->members[i].second, state_spec), e.stages[i].state);
     }
+    if (e.capability) expected_value(r.block("capability"), *e.capability, Kind::mass);
   }
 
   const MissionSettings& m_;

@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/mark.h>
 #include <yaml-cpp/node/parse.h>
+#include <yaml-cpp/parser.h>
 
 #include "loader/load_mission.h"
 
@@ -68,6 +72,51 @@ std::optional<TextProblem> find_text_problem(std::string_view text) {
 
 bool is_continuation_byte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
+// yaml-cpp 0.7's LoadAll never returns on a token that cannot start a node where a document
+// begins, such as a ',' outside a flow collection (a file holding just ",", or a stray comma
+// after a block): each round makes an empty document at the token without consuming it, and
+// pushes it, until memory runs out (yaml-cpp issue #1040, fixed upstream after 0.8 by PR #1319).
+// This event handler walks the documents first, without building nodes: a document that is one
+// null at the same place as the previous one is that loop.
+class StuckParserGuard : public YAML::EventHandler {
+ public:
+  // The place of the token the parser is stuck on, if it is.
+  std::optional<YAML::Mark> stuck_at(std::string_view text) {
+    std::istringstream in{std::string(text)};
+    YAML::Parser parser(in);
+    std::optional<YAML::Mark> previous_null;
+    while (true) {
+      events_ = 0;
+      lone_null_.reset();
+      if (!parser.HandleNextDocument(*this)) return std::nullopt;
+      const std::optional<YAML::Mark> null_document = events_ == 1 ? lone_null_ : std::nullopt;
+      if (null_document && previous_null && null_document->pos == previous_null->pos) return null_document;
+      previous_null = null_document;
+    }
+  }
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+    ++events_;
+    lone_null_ = mark;
+  }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { ++events_; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { ++events_; }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    ++events_;
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    ++events_;
+  }
+  void OnMapEnd() override {}
+
+ private:
+  int events_ = 0;
+  std::optional<YAML::Mark> lone_null_;
+};
+
 }  // namespace
 
 Source::Source(std::string name, std::string text, bool positioned, std::string_view path)
@@ -109,14 +158,25 @@ std::vector<YAML::Node> parse_documents(const Source& source, const std::string&
     const Place where = source.place(mark);
     return InputError(InputError::Kind::syntax, where.file, where.line, where.column, path, std::move(found), wanted);
   };
+  const auto token_at = [&](const YAML::Mark& mark) {
+    const std::string& text = source.text();
+    return text.empty() || mark.pos < 0 ? '\0' : text[std::min(static_cast<std::size_t>(mark.pos), text.size() - 1)];
+  };
+  const std::string stray_comma = "invalid YAML (a ',' outside a flow list or mapping)";
   try {
+    if (const std::optional<YAML::Mark> stuck = StuckParserGuard().stuck_at(source.text())) {
+      const char token = token_at(*stuck);
+      throw fail(*stuck, token == ',' ? stray_comma : fmt::format("invalid YAML (an unexpected '{}')", token), expected);
+    }
     return YAML::LoadAll(source.text());
   } catch (const YAML::DeepRecursion& e) {
     // Its own message is only "bad file": say what happened.
     throw fail(e.mark, fmt::format("collections nested {} levels deep, where the YAML parser stops", e.depth()),
                "a mission nested a few levels deep");
   } catch (const YAML::ParserException& e) {
-    throw fail(e.mark, "invalid YAML (" + e.msg + ")", expected);
+    // A comma in block context makes yaml-cpp say what it missed ("end of map not found"), not
+    // what it found: name the comma.
+    throw fail(e.mark, token_at(e.mark) == ',' ? stray_comma : "invalid YAML (" + e.msg + ")", expected);
   } catch (const YAML::Exception& e) {
     throw fail(e.mark, "invalid YAML (" + e.msg + ")", expected);
   }

@@ -1,6 +1,7 @@
 #include "loader/walk.h"
 
 #include <cmath>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <yaml-cpp/exceptions.h>
@@ -58,10 +59,9 @@ class Walker {
     const Place here = place_of(at, fallback);
     check_tag(at, path, here);
     if (!at.node.IsMap()) fail(kShape, here, path, describe_node(at), expected_text(spec));
-    const std::vector<Entry> entries = mapping_entries(at, path, here);
-    for (const auto& e : entries) {
+    const std::vector<Entry> entries = mapping_entries(at, path, here, [&](const Entry& e) {
       if (spec.field(e.key) == nullptr) unknown_key(spec, e, path);
-    }
+    });
 
     Checked out;
     out.type = Checked::Type::block;
@@ -134,8 +134,13 @@ class Walker {
     return resolve_scalar(at.node.Scalar(), at.node.Tag() == "?");
   }
 
-  std::vector<Entry> mapping_entries(const At& at, const std::string& path, const Place& here) const {
+  // The mapping's entries in file order. `check_key` sees each key as it comes, so an unknown key
+  // stops the walk before the rest of a huge mapping is read; duplicates are found by hashing.
+  template <class CheckKey>
+  std::vector<Entry> mapping_entries(const At& at, const std::string& path, const Place& here,
+                                     const CheckKey& check_key) const {
     std::vector<Entry> entries;
+    std::unordered_map<std::string, std::size_t> seen;
     for (auto it = at.node.begin(); it != at.node.end(); ++it) {
       const At key{it->first, at.source};
       const Place key_place = place_of(key, here);
@@ -147,14 +152,15 @@ class Walker {
       if (text == "<<" && key.node.Tag() == "?") {
         fail(kSyntax, key_place, path, "the merge key <<", "each key written out (merge keys are not supported)");
       }
-      for (const auto& seen : entries) {
-        if (seen.key == text) {
-          const std::string first = seen.key_place.line > 0 ? fmt::format(" (first at line {})", seen.key_place.line) : "";
-          fail(kSyntax, key_place, path, "the key " + quote_for_message(text) + " a second time" + first,
-               "each key once in a mapping");
-        }
+      if (const auto first = seen.find(text); first != seen.end()) {
+        const Place& first_place = entries[first->second].key_place;
+        const std::string where = first_place.line > 0 ? fmt::format(" (first at line {})", first_place.line) : "";
+        fail(kSyntax, key_place, path, "the key " + quote_for_message(text) + " a second time" + where,
+             "each key once in a mapping");
       }
+      seen.emplace(text, entries.size());
       entries.push_back(Entry{text, key_place, At{it->second, at.source}});
+      check_key(entries.back());
     }
     return entries;
   }
@@ -227,8 +233,39 @@ class Walker {
       case FieldType::block: return block(at, *field.block, path, key_place);
       case FieldType::block_list: return block_list(at, field, path, key_place);
       case FieldType::block_map: return block_map(at, field, path, key_place);
+      case FieldType::text_list: return text_list(at, field, path, key_place);
+      case FieldType::either: return either(at, field, path, key_place);
+      case FieldType::boolean: return boolean(at, field, path, key_place);
+      case FieldType::model: return model(at, field, path, key_place);
     }
     throw std::logic_error("walker: unknown field type");
+  }
+
+  // The alternative of the value's shape; a shape none takes is an error listing them all.
+  Checked either(const At& at, const FieldSpec& field, const std::string& path, const Place& fallback) {
+    const Place here = place_of(at, fallback);
+    check_tag(at, path, here);
+    const FieldType shape = at.node.IsSequence() ? FieldType::quantity_list
+                            : at.node.IsMap()    ? FieldType::block
+                                                 : FieldType::quantity;
+    const FieldSpec* alternative = alternative_for(field, shape);
+    if (alternative == nullptr) fail(kShape, here, path, describe_node(at), expected_text(field));
+    return walk_value(at, *alternative, path, fallback);
+  }
+
+  Checked text_list(const At& at, const FieldSpec& field, const std::string& path, const Place& fallback) const {
+    const Place here = place_of(at, fallback);
+    check_tag(at, path, here);
+    if (!at.node.IsSequence()) fail(kShape, here, path, describe_node(at), expected_text(field));
+    if (at.node.size() == 0) fail(kShape, here, path, "an empty list", expected_text(field));
+    FieldSpec element = field;
+    element.type = FieldType::text;
+    Checked out = leaf(Checked::Type::list, path, here, "");
+    for (auto it = at.node.begin(); it != at.node.end(); ++it) {
+      const std::string item_path = join(path, std::to_string(out.items.size() + 1));
+      out.items.push_back(text(At{*it, at.source}, element, item_path, here));
+    }
+    return out;
   }
 
   Checked leaf(Checked::Type type, const std::string& path, const Place& here, std::string written) const {
@@ -279,8 +316,9 @@ class Walker {
     const Place here = place_of(at, fallback);
     check_tag(at, path, here);
     if (!at.node.IsSequence()) fail(kShape, here, path, describe_node(at), expected_text(field));
-    if (at.node.size() != field.count) {
-      fail(kShape, here, path, fmt::format("a list of {} values", at.node.size()), expected_text(field));
+    if (field.count == 0 ? at.node.size() == 0 : at.node.size() != field.count) {
+      fail(kShape, here, path, at.node.size() == 0 ? std::string("an empty list") : fmt::format("a list of {} values", at.node.size()),
+           expected_text(field));
     }
     FieldSpec element = field;
     element.type = FieldType::quantity;
@@ -346,7 +384,42 @@ class Walker {
     fail(kShape, here, path, describe(s), expected);
   }
 
-  // A list item's path: its name (a stage's id) when it has a valid one, else LIST.N.
+  Checked boolean(const At& at, const FieldSpec& field, const std::string& path, const Place& fallback) const {
+    const Place here = place_of(at, fallback);
+    const std::string expected = expected_text(field);
+    const Scalar s = scalar(at, path, here, expected);
+    if (s.type != Scalar::Type::boolean) fail(kShape, here, path, describe(s), expected);
+    Checked out = leaf(Checked::Type::boolean, path, here, describe(s));
+    out.boolean = s.boolean;
+    return out;
+  }
+
+  // A model: a plain name (as a choice), or a mapping whose `model` key picks the block it is
+  // checked against.
+  Checked model(const At& at, const FieldSpec& field, const std::string& path, const Place& fallback) {
+    if (!at.node.IsMap()) return choice(at, field, path, fallback);
+    const Place here = place_of(at, fallback);
+    check_tag(at, path, here);
+    std::vector<std::string> names;
+    for (const BlockSpec* v : field.variants) names.emplace_back(v->fields.front().choices.front());
+    std::string expected = "one of";
+    for (std::size_t i = 0; i < names.size(); ++i) expected += (i ? ", " : " ") + names[i];
+    for (auto it = at.node.begin(); it != at.node.end(); ++it) {
+      if (!it->first.IsScalar() || it->first.Scalar() != "model") continue;
+      const At value{it->second, at.source};
+      const Place value_place = place_of(value, here);
+      const Scalar s = scalar(value, join(path, "model"), value_place, expected);
+      if (s.type == Scalar::Type::string) {
+        if (const BlockSpec* variant = model_variant(field, s.text)) return block(at, *variant, path, fallback);
+        if (const auto guess = nearest(s.text, names)) expected += " (did you mean " + *guess + "?)";
+      }
+      fail(kShape, value_place, join(path, "model"), describe(s), expected + " (the models with parameters)");
+    }
+    fail(kShape, here, path, "a mapping without a model key", expected_text(field));
+  }
+
+  // A list item's path: its name (a stage's id) when it has a valid one, in place of the list's
+  // own key (stages.burn1 is burn1, vehicle.stages.first is vehicle.first); else LIST.N.
   std::string item_path(const At& item, const BlockSpec& spec, const std::string& path, std::size_t index) const {
     const std::string numbered = join(path, std::to_string(index + 1));
     if (spec.named_by.empty() || !item.node.IsMap()) return numbered;
@@ -356,7 +429,10 @@ class Walker {
       const Scalar name = resolve_scalar(it->second.Scalar(), it->second.Tag() == "?");
       bool excluded = false;
       for (auto word : naming.excluded) excluded = excluded || name.text == word;
-      if (name.type == Scalar::Type::string && naming.matches(name.text) && !excluded) return name.text;
+      if (name.type == Scalar::Type::string && naming.matches(name.text) && !excluded) {
+        const auto dot = path.rfind('.');
+        return dot == std::string::npos ? name.text : join(path.substr(0, dot), name.text);
+      }
       break;
     }
     return numbered;
@@ -382,11 +458,13 @@ class Walker {
     check_tag(at, path, here);
     if (!at.node.IsMap()) fail(kShape, here, path, describe_node(at), expected_text(field));
     Checked out = leaf(Checked::Type::block, path, here, "");
-    for (const auto& e : mapping_entries(at, path, here)) {
+    const auto entries = mapping_entries(at, path, here, [&](const Entry& e) {
       if (!field.matches(e.key)) {
         fail(kShape, e.key_place, path, "the key " + quote_for_message(e.key),
              std::string(field.noun) + " matching " + field.pattern.substr(1, field.pattern.size() - 2));
       }
+    });
+    for (const auto& e : entries) {
       out.members.emplace_back(e.key, block(e.value, *field.block, join(path, e.key), e.key_place));
     }
     return out;
@@ -396,6 +474,12 @@ class Walker {
 };
 
 }  // namespace
+
+Checked walk_block(const YAML::Node& root, const Source& file, const BlockSpec& spec) {
+  Overrides none({});
+  Walker walker(none);
+  return walker.block(At{root, &file}, spec, "", file.place(0));
+}
 
 Checked walk_mission(const YAML::Node& root, const Source& file, Overrides& overrides) {
   Walker walker(overrides);

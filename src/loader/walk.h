@@ -7,6 +7,7 @@
 #include <yaml-cpp/node/node.h>
 
 #include "loader/checked.h"
+#include "loader/field_table.h"
 #include "loader/overrides.h"
 #include "loader/source.h"
 
@@ -14,5 +15,9 @@ namespace ascent::loader {
 
 // Throws InputError (syntax or shape) at the first problem, in the order of the table.
 Checked walk_mission(const YAML::Node& root, const Source& file, Overrides& overrides);
+
+// `root` checked against `spec` alone, without overrides: a part of a mission given on its own
+// (the environment that `ascent atmosphere` reads its MODEL into).
+Checked walk_block(const YAML::Node& root, const Source& file, const BlockSpec& spec);
 
 }  // namespace ascent::loader

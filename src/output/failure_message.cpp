@@ -7,13 +7,20 @@ namespace ascent {
 bool is_flight_failure(Termination termination) {
   switch (termination) {
     case Termination::ground_impact:
+    case Termination::no_lift_off:
     case Termination::mass_exhausted:
-    case Termination::non_finite_state: return true;
+    case Termination::non_finite_state:
+    case Termination::integration_failed: return true;
     default: return false;
   }
 }
 
 std::string failure_message(const Summary& summary) {
+  if (summary.ok()) return {};
+  return fmt::format("{}: {}", summary.mission, failure_description(summary));
+}
+
+std::string failure_description(const Summary& summary) {
   if (summary.ok()) return {};
   const std::string reason = summary.reason.empty() ? termination_name(summary.termination) : summary.reason;
   if (is_flight_failure(summary.termination)) {
@@ -21,15 +28,15 @@ std::string failure_message(const Summary& summary) {
     if (summary.failed_stage) where += fmt::format(" in stage {}", *summary.failed_stage);
     // Six significant digits: enough to find the step, short enough to read.
     if (summary.failed_time_s) where += fmt::format(" at t = {:.6g} s", *summary.failed_time_s);
-    return fmt::format("{}: flight failed{}: {}", summary.mission, where, reason);
+    return fmt::format("flight failed{}: {}", where, reason);
   }
   // A target's solve failed: the first target that did not converge is the one that stopped it.
   for (std::size_t i = 0; i < summary.targets.size(); ++i) {
     if (!summary.targets[i].converged) {
-      return fmt::format("{}: target {} ({}) failed: {}", summary.mission, i + 1, summary.targets[i].vary_path, reason);
+      return fmt::format("target {} ({}) failed: {}", i + 1, vary_text(summary.targets[i]), reason);
     }
   }
-  return fmt::format("{}: solve failed: {}", summary.mission, reason);
+  return fmt::format("solve failed: {}", reason);
 }
 
 }  // namespace ascent

@@ -15,4 +15,8 @@ bool is_flight_failure(Termination termination);
 // Empty for a summary that is ok.
 std::string failure_message(const Summary& summary);
 
+// The same without the leading "<mission>: ", for places that name the mission already (a
+// sweep's `reason` column): "flight failed in stage burn2 at t = 212.5 s: mass exhausted".
+std::string failure_description(const Summary& summary);
+
 }  // namespace ascent

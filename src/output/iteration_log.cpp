@@ -5,21 +5,41 @@
 #include <fmt/format.h>
 
 namespace ascent {
+namespace {
+
+// Newton's method: every flight, one line (the Jacobian's columns and the line search included).
+std::string format_newton_trial_line(const TrialEvent& trial, const std::string& target) {
+  std::string values, residuals;
+  for (double v : trial.values) values += fmt::format("{}{:.10g}", values.empty() ? "" : ", ", v);
+  for (double r : trial.residuals) residuals += fmt::format("{}{:.10g}", residuals.empty() ? "" : ", ", r);
+  return fmt::format("{}  trial {}: values [{}], residuals [{}]", target, trial.index, values, residuals);
+}
+
+}  // namespace
 
 std::vector<std::string> format_trial_lines(const TrialEvent& trial, const std::string& vary_path) {
   // targets.N counts from 1, as the paths of the mission file do.
   const std::string target = fmt::format("targets.{} {}", trial.target_index + 1, vary_path);
+  if (trial.values.size() != 1) return {format_newton_trial_line(trial, target)};
+  const double value = trial.values.front();
+  const double residual = trial.residuals.front();
   const bool has_next = std::isfinite(trial.next_value);
   std::vector<std::string> lines;
   // Ten significant digits, the listing's precision; summary.json keeps every digit.
   if (trial.index <= 2 || !has_next) {
-    lines.push_back(fmt::format("{}  trial {}: value {:.10g}, residual {:.10g}", target, trial.index, trial.value,
-                                trial.residual));
+    lines.push_back(fmt::format("{}  trial {}: value {:.10g}, residual {:.10g}", target, trial.index, value, residual));
   }
   if (has_next) {
-    lines.push_back(fmt::format("{}  XN EQ. {:.10g}, YO EQ. {:.10g}", target, trial.next_value, trial.residual));
+    lines.push_back(fmt::format("{}  XN EQ. {:.10g}, YO EQ. {:.10g}", target, trial.next_value, residual));
   }
   return lines;
+}
+
+std::string vary_label(const TargetSettings& target) {
+  if (target.method == TargetMethod::secant) return target.vary.front().path;
+  std::string paths;
+  for (const TargetVariable& v : target.vary) paths += (paths.empty() ? "" : ", ") + v.path;
+  return "[" + paths + "]";
 }
 
 }  // namespace ascent

@@ -55,7 +55,9 @@ void check_replaceable(const fs::path& target, const std::string& shown) {
 
 }  // namespace
 
-bool is_ascent_output_file(std::string_view name) { return name == "summary.json" || name == "trajectory.csv"; }
+bool is_ascent_output_file(std::string_view name) {
+  return name == "summary.json" || name == "trajectory.csv" || name == "injection-table.csv";
+}
 
 StagedFolder::StagedFolder(const fs::path& target) : shown_(target.string()) {
   // Absolute and normal, so "out/x/" and "." have a real name and parent.

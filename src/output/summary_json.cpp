@@ -1,7 +1,11 @@
 #include "output/summary_json.h"
 
+#include "analysis/angle_of_attack_watch.h"
 #include "loader/load_mission.h"
+#include "output/injection_output.h"
 #include "output/json_writer.h"
+#include "output/si_units.h"
+#include "output/vehicle_report.h"
 
 namespace ascent {
 namespace {
@@ -17,17 +21,44 @@ void write_state(JsonWriter& out, const StateRecord& state) {
   out.end_object();
 }
 
-void write_target(JsonWriter& out, const TargetResult& target) {
+// A number for the secant method's one value; a list, in the order of `vary`, for Newton's.
+void write_numbers(JsonWriter& out, const std::vector<double>& numbers, bool several) {
+  if (!several) {
+    out.value(numbers.front());
+    return;
+  }
+  out.begin_array();
+  for (double number : numbers) out.value(number);
+  out.end_array();
+}
+
+void write_target(JsonWriter& out, const TargetResult& target, const TargetSettings* settings) {
   out.begin_object();
-  out.key("vary").value(target.vary_path);
-  out.key("value").value(target.value);
+  out.key("vary");
+  if (target.several) {
+    out.begin_array();
+    for (const std::string& path : target.vary_paths) out.value(path);
+    out.end_array();
+  } else {
+    out.value(target.vary_paths.front());
+  }
+  out.key("value");
+  write_numbers(out, target.values, target.several);
   out.key("converged").value(target.converged);
-  out.key("residual").value(target.residual);
+  out.key("residual");
+  write_numbers(out, target.residuals, target.several);
+  if (target.several && settings) {  // the order of the residuals
+    out.key("goals").begin_array();
+    for (const TargetGoal& goal : settings->goals) out.value(goal_name(goal.kind));
+    out.end_array();
+  }
   out.key("iterations").begin_array();
-  for (const Iterate& iterate : target.iterations) {
+  for (const TargetIterate& iterate : target.iterations) {
     out.begin_object();
-    out.key("value").value(iterate.value);
-    out.key("residual").value(iterate.residual);
+    out.key("value");
+    write_numbers(out, iterate.values, target.several);
+    out.key("residual");
+    write_numbers(out, iterate.residuals, target.several);
     out.end_object();
   }
   out.end_array();
@@ -72,6 +103,20 @@ void write_events(JsonWriter& out, const FlightEvents& events) {
   out.end_object();
 }
 
+// One warning: what kind, the sentence stderr shows, and its numbers for scripts.
+void write_warning(JsonWriter& out, const AngleOfAttackWarning& warning) {
+  out.begin_object();
+  out.key("kind").value("angle_of_attack");
+  out.key("message").value(describe(warning));
+  out.key("stage").value(warning.stage);
+  out.key("time_s").value(warning.time_s);
+  out.key("alpha_rad").value(warning.alpha_rad);
+  out.key("dynamic_pressure_pa").value(warning.dynamic_pressure_pa);
+  out.key("start_time_s").value(warning.start_time_s);
+  out.key("end_time_s").value(warning.end_time_s);
+  out.end_object();
+}
+
 }  // namespace
 
 void write_summary_json(JsonWriter& out, const Summary& summary, const MissionSettings& mission) {
@@ -86,7 +131,9 @@ void write_summary_json(JsonWriter& out, const Summary& summary, const MissionSe
     if (summary.failed_time_s) out.key("time_s").value(*summary.failed_time_s);
   }
   out.key("targets").begin_array();
-  for (const TargetResult& target : summary.targets) write_target(out, target);
+  for (std::size_t i = 0; i < summary.targets.size(); ++i) {
+    write_target(out, summary.targets[i], i < mission.targets.size() ? &mission.targets[i] : nullptr);
+  }
   out.end_array();
   out.key("stages").begin_array();
   for (const StageEnd& stage : summary.stages) {
@@ -113,6 +160,18 @@ void write_summary_json(JsonWriter& out, const Summary& summary, const MissionSe
     out.key("events");
     write_events(out, *summary.events);
   }
+  // With a launch_site: the first azimuth's (injection-table.csv has every one).
+  if (!summary.injections.empty() && mission.launch_site) {
+    out.key("injection");
+    write_injection_json(out, summary.injections.front(), *mission.launch_site, mission, summary);
+  }
+  // Only when there are any, like the final flight's other findings.
+  if (!summary.angle_of_attack_warnings.empty()) {
+    out.key("warnings").begin_array();
+    for (const AngleOfAttackWarning& warning : summary.angle_of_attack_warnings) write_warning(out, warning);
+    out.end_array();
+  }
+  write_vehicle_json(out, summary, mission);  // the vehicle form's derived stages, the capability
   out.key("mission_resolved");
   write_resolved_mission(out, mission);
   out.end_object();

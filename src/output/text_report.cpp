@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include "output/failure_message.h"
+#include "output/injection_output.h"
 #include "output/si_units.h"
 #include "output/text_table.h"
+#include "output/vehicle_report.h"
 
 namespace ascent {
 namespace {
@@ -22,24 +24,49 @@ std::string header_with_unit(const char* name, const char* unit) {
 void append_target(std::string& out, std::size_t index, const TargetResult& result, const MissionSettings& mission) {
   // The summary lists the targets attempted, in the mission's order, so index i is targets[i].
   const TargetSettings* target = index < mission.targets.size() ? &mission.targets[index] : nullptr;
-  const char* value_unit = target ? si_unit(target->vary.field) : "";
-  const char* residual_unit = target ? si_unit(target->goal) : "";
+  const auto value_unit = [&](std::size_t j) { return target ? si_unit(target->vary.at(j).parameter.field) : ""; };
+  const auto residual_unit = [&](std::size_t i) { return target ? si_unit(target->goals.at(i).kind) : ""; };
+  const bool several = result.several;
 
-  out += fmt::format("target {}: vary {}", index + 1, result.vary_path);
+  out += fmt::format("target {}: vary {}", index + 1, several ? "[" + vary_text(result) + "]" : vary_text(result));
   if (target && target->at_stage_index < mission.stages.size()) {
-    out += fmt::format(" for {} = {} at the end of {}", goal_name(target->goal),
-                       with_unit(target->goal_value, residual_unit), mission.stages[target->at_stage_index].id);
+    std::string goals;
+    for (std::size_t i = 0; i < target->goals.size(); ++i) {
+      goals += fmt::format("{}{} = {}", i ? ", " : "", goal_name(target->goals[i].kind),
+                           with_unit(target->goals[i].value, residual_unit(i)));
+    }
+    out += fmt::format(" for {} at the end of {}", goals, mission.stages[target->at_stage_index].id);
   }
   out += '\n';
 
-  TextTable iterates({{"trial"}, {header_with_unit("value", value_unit)}, {header_with_unit("residual", residual_unit)}});
+  // One variable: "value", "residual"; several: a column per path and per goal.
+  std::vector<TextTable::Column> columns = {{"trial"}};
+  for (std::size_t j = 0; j < result.values.size(); ++j) {
+    columns.push_back({header_with_unit(several ? result.vary_paths[j].c_str() : "value", value_unit(j))});
+  }
+  for (std::size_t i = 0; i < result.residuals.size(); ++i) {
+    const std::string name = several && target ? std::string(goal_name(target->goals.at(i).kind)) + " residual" : "residual";
+    columns.push_back({header_with_unit(name.c_str(), residual_unit(i))});
+  }
+  TextTable iterates(std::move(columns));
   for (std::size_t k = 0; k < result.iterations.size(); ++k) {
-    const Iterate& iterate = result.iterations[k];
-    iterates.add_row({fmt::format("{}", k + 1), fmt::format("{}", iterate.value), fmt::format("{}", iterate.residual)});
+    const TargetIterate& iterate = result.iterations[k];
+    std::vector<std::string> cells = {fmt::format("{}", k + 1)};
+    for (double v : iterate.values) cells.push_back(fmt::format("{}", v));
+    for (double r : iterate.residuals) cells.push_back(fmt::format("{}", r));
+    iterates.add_row(std::move(cells));
   }
   out += iterates.render("  ");
-  out += fmt::format("  {}: {} = {}, residual {}\n", result.converged ? "converged" : "not converged", result.vary_path,
-                     with_unit(result.value, value_unit), with_unit(result.residual, residual_unit));
+  std::string values, residuals;
+  for (std::size_t j = 0; j < result.values.size(); ++j) {
+    values += fmt::format("{}{} = {}", j ? ", " : "", result.vary_paths[j], with_unit(result.values[j], value_unit(j)));
+  }
+  for (std::size_t i = 0; i < result.residuals.size(); ++i) {
+    const std::string name = several && target ? std::string(goal_name(target->goals.at(i).kind)) + " " : "";
+    residuals += fmt::format("{}{}{}", i ? ", " : "", name, with_unit(result.residuals[i], residual_unit(i)));
+  }
+  out += fmt::format("  {}: {}, residual{} {}\n", result.converged ? "converged" : "not converged", values,
+                     several ? "s" : "", residuals);
 }
 
 void append_burnout_table(std::string& out, const Summary& summary) {
@@ -70,12 +97,14 @@ std::string text_report(const Summary& summary, const MissionSettings& mission) 
     append_target(out, i, summary.targets[i], mission);
   }
   out += '\n';
+  out += vehicle_text(summary, mission);  // the capability and the derived stages, if any
   if (summary.stages.empty()) {
     out += "no burnout table: the final flight did not complete\n";
   } else {
     out += "burnout, at the end of each stage of motion\n";
     append_burnout_table(out, summary);
   }
+  if (!summary.injections.empty()) out += '\n' + injection_text(summary, mission);
   return out;
 }
 

@@ -18,8 +18,12 @@ void append_number(fmt::memory_buffer& line, double number) {
 }  // namespace
 
 std::string_view trajectory_csv_header() {
+  // The contract's thirteen columns, then the extras: the velocity budget so far and the sensed
+  // acceleration (solve/solve_mission.h, TrajectoryRow).
   return "stage,time_s,speed_km_s,flight_path_angle_rad,altitude_km,range_km,mass_kg,alpha_rad,thrust_n,"
-         "drag_n,lift_n,mach,dynamic_pressure_pa";
+         "drag_n,lift_n,mach,dynamic_pressure_pa,"
+         "ideal_delta_v_km_s,gravity_loss_km_s,drag_loss_km_s,steering_loss_km_s,back_pressure_loss_km_s,"
+         "acceleration_g";
 }
 
 std::string format_trajectory_row(const TrajectoryRow& row, std::string_view stage_id) {
@@ -39,6 +43,12 @@ std::string format_trajectory_row(const TrajectoryRow& row, std::string_view sta
   append_number(line, row.lift_n);
   append_number(line, row.mach);
   append_number(line, row.dynamic_pressure_pa);
+  append_number(line, row.ideal_delta_v_m_s / 1000.0);
+  append_number(line, row.gravity_loss_m_s / 1000.0);
+  append_number(line, row.drag_loss_m_s / 1000.0);
+  append_number(line, row.steering_loss_m_s / 1000.0);
+  append_number(line, row.back_pressure_loss_m_s / 1000.0);
+  append_number(line, row.acceleration_g);
   return fmt::to_string(line);
 }
 

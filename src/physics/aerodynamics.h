@@ -1,6 +1,8 @@
 // Aerodynamic coefficients against Mach number.
 #pragma once
 
+#include <vector>
+
 #include "settings/mission_settings.h"
 
 namespace ascent {
@@ -15,6 +17,12 @@ struct AeroCoefficients {
 // dC_L/dalpha, -0.2818 in C_DL above Mach 1.5).
 AeroCoefficients rally6_coefficients(double mach);
 
-AeroCoefficients aero_coefficients(AerodynamicsModel model, double mach);
+// The environment's model at Mach M (its parameters from the environment too).
+AeroCoefficients aero_coefficients(const EnvironmentSettings& environment, double mach);
+
+// The Mach numbers where the model's coefficients jump or kink, ascending: where an integrator
+// must end its steps to keep its order. rally6: 0.88889, 1.28, 1.5; table: every row (kinks
+// inside, clamped beyond the ends); none for none and constant.
+std::vector<double> aerodynamic_branch_mach(const EnvironmentSettings& environment);
 
 }  // namespace ascent

@@ -3,6 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include "physics/exponential_atmosphere.h"
+#include "physics/table_atmosphere.h"
+#include "physics/us1976_atmosphere.h"
+
 namespace ascent {
 namespace {
 
@@ -59,12 +63,51 @@ AtmosphereSample rally6_atmosphere(double altitude_m) {
   return vacuum_atmosphere();  // the report: above 140 km, rho = p = 0
 }
 
-AtmosphereSample atmosphere(AtmosphereModel model, double altitude_m) {
-  switch (model) {
+AtmosphereSample atmosphere(const EnvironmentSettings& environment, double altitude_m) {
+  switch (environment.atmosphere) {
     case AtmosphereModel::rally6: return rally6_atmosphere(altitude_m);
     case AtmosphereModel::vacuum: return vacuum_atmosphere();
+    case AtmosphereModel::us1976: return us1976_atmosphere(altitude_m);
+    case AtmosphereModel::exponential:
+      return exponential_atmosphere(environment.exponential_atmosphere, environment.sea_level_pressure_pa, altitude_m);
+    case AtmosphereModel::table: return environment.atmosphere_table->sample(altitude_m);
   }
   return vacuum_atmosphere();
+}
+
+AtmosphereProfile atmosphere_profile(const EnvironmentSettings& environment, double altitude_m) {
+  switch (environment.atmosphere) {
+    case AtmosphereModel::rally6: {
+      const AtmosphereSample s = rally6_atmosphere(altitude_m);
+      return ideal_gas_profile(s.pressure_pa, s.density_kg_m3);
+    }
+    case AtmosphereModel::vacuum: return vacuum_profile();
+    case AtmosphereModel::us1976: return us1976_profile(altitude_m);
+    case AtmosphereModel::exponential:
+      return exponential_profile(environment.exponential_atmosphere, environment.sea_level_pressure_pa, altitude_m);
+    case AtmosphereModel::table: return environment.atmosphere_table->profile(altitude_m);
+  }
+  return vacuum_profile();
+}
+
+std::vector<double> atmosphere_edges_m(const EnvironmentSettings& environment) {
+  std::vector<double> edges;
+  switch (environment.atmosphere) {
+    case AtmosphereModel::rally6:
+      // Every y_f of Table 1: jumps at 25, 45, 55, 90, 100, 120 and 140 km (vacuum above), kinks
+      // at 10 and 85 km (two layers from the same base with different beta).
+      for (const Layer& layer : kTable1) edges.push_back(layer.top_km * 1000.0);
+      break;
+    case AtmosphereModel::us1976: edges = us1976_layer_edges_m(); break;
+    case AtmosphereModel::table:
+      // Log-linear between rows: a kink at every row, at the first (clamped below) and a jump to
+      // vacuum above the last.
+      for (const AtmosphereTableRow& row : environment.atmosphere_table->rows()) edges.push_back(row.altitude_m);
+      break;
+    case AtmosphereModel::vacuum:
+    case AtmosphereModel::exponential: break;
+  }
+  return edges;
 }
 
 }  // namespace ascent

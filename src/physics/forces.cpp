@@ -29,15 +29,18 @@ ForceSample evaluate_forces(const StageModel& stage, const EnvironmentSettings& 
   const double v = state.speed_m_s;
 
   if (v == 0.0) {
-    // Launch branch: no call to DEN or FORCES, sea-level thrust, no aerodynamic force.
+    // Launch branch: no call to DEN or FORCES, sea-level thrust, no aerodynamic force (or, for
+    // the converging integrators, the thrust's limit as v -> 0+: see StageModel).
     f.launch_branch = true;
-    f.thrust_n = launch_thrust_n(stage.vacuum_thrust_n, stage.thrust_ratio);
-    const AtmosphereSample air = atmosphere(environment.atmosphere, state.altitude_m);
+    const AtmosphereSample air = atmosphere(environment, state.altitude_m);
+    f.thrust_n = stage.listing_launch_thrust
+                     ? launch_thrust_n(stage.vacuum_thrust_n, stage.thrust_ratio)
+                     : thrust_n(stage.vacuum_thrust_n, stage.thrust_ratio, air.pressure_pa, environment.sea_level_pressure_pa);
     f.mach = air.density_kg_m3 > 0.0 ? 0.0 : std::nan("");
     return f;
   }
 
-  const AtmosphereSample air = atmosphere(environment.atmosphere, state.altitude_m);
+  const AtmosphereSample air = atmosphere(environment, state.altitude_m);
   f.thrust_n = thrust_n(stage.vacuum_thrust_n, stage.thrust_ratio, air.pressure_pa, environment.sea_level_pressure_pa);
   if (!(air.density_kg_m3 > 0.0)) {
     f.mach = std::nan("");  // FORCES skips the coefficients where rho = 0
@@ -45,7 +48,7 @@ ForceSample evaluate_forces(const StageModel& stage, const EnvironmentSettings& 
   }
   f.mach = v / air.speed_of_sound_m_s;
   f.dynamic_pressure_pa = air.density_kg_m3 * v * v / 2.0;
-  const AeroCoefficients c = aero_coefficients(environment.aerodynamics, f.mach);
+  const AeroCoefficients c = aero_coefficients(environment, f.mach);
   const double q_s = f.dynamic_pressure_pa * stage.reference_area_m2;
   f.drag_n = (c.zero_lift_drag + c.induced_drag * f.alpha_rad * f.alpha_rad) * q_s;
   f.lift_per_sin_alpha_n = c.lift_slope_per_rad * q_s;

@@ -16,6 +16,14 @@ struct StageModel {
   double reference_area_m2 = 0.0;  // S = pi d^2 / 4
   bool has_tilt = false;
   TiltSettings tilt;
+  // The thrust at v = 0 exactly (the launch branch). true: the listing's sea-level thrust
+  // T_vac / x, what the report's fixed mesh flies. false: Eq. (6) at the launch altitude's
+  // pressure, the limit of the thrust as v -> 0+, so the right-hand side has no jump at lift-off
+  // (the two differ by (x - 1)/x (1 - p(0)/p_sl) T_vac: 6e-7 of it with rally6's p(0) =
+  // 101325.509 Pa, 13 % in vacuum). The exact solution does not depend on the value at one
+  // instant, but a fixed step samples it with weight 1/6 over the whole first step: an O(h)
+  // error the integrators meant to converge (dopri5, split RK4) must not have.
+  bool listing_launch_thrust = true;
 };
 
 StageModel make_stage_model(const StageSettings& stage);

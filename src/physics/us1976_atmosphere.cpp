@@ -111,4 +111,13 @@ AtmosphereSample us1976_atmosphere(double geometric_altitude_m) {
   return s;
 }
 
+std::vector<double> us1976_layer_edges_m() {
+  std::vector<double> edges;
+  for (std::size_t i = 1; i <= kLayers; ++i) {
+    const double h = kBaseGeopotentialM[i];
+    edges.push_back(kEarthRadiusM * h / (kEarthRadiusM - h));  // z = r0 H / (r0 - H)
+  }
+  return edges;
+}
+
 }  // namespace ascent

@@ -32,6 +32,8 @@
 //    itself does to -5 km; the formula stays finite for any z > -r0.
 #pragma once
 
+#include <vector>
+
 #include "physics/atmosphere_profile.h"
 
 namespace ascent {
@@ -55,5 +57,10 @@ AtmosphereProfile us1976_profile(double geometric_altitude_m);
 
 // The same as an AtmosphereSample, for the dispatch in physics/atmosphere.cpp.
 AtmosphereSample us1976_atmosphere(double geometric_altitude_m);
+
+// The geometric altitudes of the layer bases above 0 (H_b = 11, 20, 32, 47, 51, 71 km and the
+// 84.852 km top of the seventh layer), ascending: where the temperature gradient jumps, so that
+// rho and c kink. Integrators end their steps there (physics/atmosphere.h atmosphere_edges_m).
+std::vector<double> us1976_layer_edges_m();
 
 }  // namespace ascent

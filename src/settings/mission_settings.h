@@ -3,9 +3,16 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "physics/constant_aerodynamics.h"
+#include "physics/exponential_atmosphere.h"
+#include "physics/table_aerodynamics.h"
+#include "physics/table_atmosphere.h"
+#include "settings/vehicle_settings.h"
 
 namespace ascent {
 
@@ -29,8 +36,8 @@ struct StageSettings {
   std::optional<TiltSettings> tilt;  // absent: alpha = 0 (gravity turn)
 };
 
-enum class AtmosphereModel { rally6, vacuum };
-enum class AerodynamicsModel { rally6, none };
+enum class AtmosphereModel { rally6, vacuum, us1976, exponential, table };
+enum class AerodynamicsModel { rally6, none, constant, table };
 
 struct EnvironmentSettings {
   double gravitational_parameter_m3_s2 = 3.986012e14;  // K of Eq. (1), (2)
@@ -38,12 +45,37 @@ struct EnvironmentSettings {
   double sea_level_pressure_pa = 101325.0;             // p(0) of Eq. (6)
   AtmosphereModel atmosphere = AtmosphereModel::rally6;
   AerodynamicsModel aerodynamics = AerodynamicsModel::rally6;
+  // The parameters of the model chosen (the others stay empty). Tables are shared, not copied:
+  // a plan copies the environment for every trial flight.
+  ExponentialAtmosphere exponential_atmosphere;              // AtmosphereModel::exponential
+  std::shared_ptr<const TableAtmosphere> atmosphere_table;   // AtmosphereModel::table
+  std::string atmosphere_table_file;                         // its file, as the loader found it
+  ConstantAerodynamics constant_aerodynamics;                // AerodynamicsModel::constant
+  std::shared_ptr<const TableAerodynamics> aerodynamics_table;  // AerodynamicsModel::table
+  std::string aerodynamics_table_file;
 };
 
-enum class IntegratorMethod { rk4 };
+enum class IntegratorMethod { rk4, dopri5 };
 
 struct IntegratorSettings {
   IntegratorMethod method = IntegratorMethod::rk4;
+  // rk4: end steps on every discontinuity of the right-hand side (tilt window edges exactly;
+  // atmosphere layer edges and Mach branch points located as events). dopri5 always does.
+  bool split_at_events = false;
+  double tolerance = 1e-10;  // dopri5: relative and absolute, in each state component's SI unit
+  std::optional<double> output_step_s;  // dopri5: rows every output_step from launch; absent: every step
+};
+
+// The classic gravity-turn start: a vertical rise (psi = pi/2 exactly), then, at a given altitude
+// or time from launch, the flight-path angle is set once; after that alpha = 0 flies the turn.
+struct PitchOverSettings {
+  std::optional<double> altitude_m;  // exactly one of altitude and time
+  std::optional<double> time_s;      // from launch
+  double flight_path_angle_rad = 0.0;
+};
+
+struct LaunchSettings {
+  std::optional<PitchOverSettings> pitch_over;  // absent: the report's launch (psi stays pi/2 until a tilt)
 };
 
 // A numeric field of a stage of motion that a target may vary.
@@ -67,17 +99,46 @@ struct StageParameter {
 // What a target's goal constrains: a component of the state at the end of its `at` stage.
 enum class GoalKind { flight_path_angle, altitude, speed, range };
 
+// A stage value a target adjusts.
+struct TargetVariable {
+  std::string path;          // as written, e.g. "burn1.tilt.amplitude"
+  StageParameter parameter;  // resolved by the loader
+  double start = 0.0;        // SI, of the value's kind: the first guess (secant) or the start (Newton)
+  double tolerance = 2e-6;   // EPS: converged when the step in this value is below it, SI
+};
+
+// A goal: a component of the state at the end of the target's `at` stage.
+struct TargetGoal {
+  GoalKind kind = GoalKind::flight_path_angle;
+  double value = 0.0;      // SI (rad, m, m/s)
+  double tolerance = 1e-6; // goal_tolerance, SI: the goal must then hold this well; default by
+                           // the goal's kind: 1e-6 rad, 1 m, 1e-3 m/s
+};
+
+// How a target is solved: the report's secant method on one value from two guesses (`vary` a
+// path), or Newton's method on n values for n goals (`vary` a list of paths, from `start`).
+enum class TargetMethod { secant, newton };
+
 struct TargetSettings {
-  std::string vary_path;       // as written, e.g. "burn1.tilt.amplitude"
-  StageParameter vary;         // resolved by the loader
-  double first_guess = 0.0;    // SI, of the varied value's kind
-  double second_guess = 0.0;
-  std::size_t at_stage_index = 0;  // the goal holds at the END of this stage
-  GoalKind goal = GoalKind::flight_path_angle;
-  double goal_value = 0.0;     // SI (rad, m, m/s)
-  double tolerance = 2e-6;     // EPS: converged when |x_next - x| < tolerance, SI
-  int max_iterations = 50;     // secant updates after the two guesses
-  double goal_tolerance = 1e-6;  // SI; default by the goal's kind: 1e-6 rad, 1 m, 1e-3 m/s
+  TargetMethod method = TargetMethod::secant;
+  std::vector<TargetVariable> vary;  // secant: exactly one; newton: one or more
+  double second_guess = 0.0;         // secant only: the second trial value, SI
+  std::size_t at_stage_index = 0;    // the goals hold at the END of this stage
+  std::vector<TargetGoal> goals;     // as many as `vary`, in the field table's goal order
+  int max_iterations = 50;           // secant updates after the two guesses, or Newton updates
+};
+
+// Where Eq. (25)-(26) take the launch: the summary's `injection` and injection-table.csv.
+enum class AzimuthForm { value, list, range };
+struct LaunchSiteSettings {
+  double latitude_rad = 0.0;              // L0
+  std::vector<double> azimuths_rad;       // a0 from north through east, in order; the first is
+                                          // the summary's `injection`
+  AzimuthForm azimuth_form = AzimuthForm::value;  // how `azimuth` was written (a range expanded)
+  double azimuth_from_rad = 0.0;          // the range, when azimuth_form is range
+  double azimuth_to_rad = 0.0;
+  double azimuth_step_rad = 0.0;
+  std::size_t rotation_stage_index = 0;   // y1 is the altitude at the end of this stage
 };
 
 // One expected number: passes when |got - value| <= tolerance or <= rel_tolerance * |value|.
@@ -102,12 +163,33 @@ struct ExpectedStageState {
   ExpectedState state;
 };
 
+// What `expect.injection` checks: the summary's `injection` (the first launch azimuth).
+struct ExpectedInjection {
+  std::optional<ExpectedValue> inertial_speed;
+  std::optional<ExpectedValue> inertial_flight_path_angle;
+  std::optional<ExpectedValue> inertial_azimuth;
+  std::optional<ExpectedValue> inclination;
+  std::optional<ExpectedValue> semi_major_axis;
+  std::optional<ExpectedValue> eccentricity;
+  std::optional<ExpectedValue> perigee_altitude;
+  std::optional<ExpectedValue> apogee_altitude;
+  std::optional<ExpectedValue> period;
+  std::optional<std::string> orbit;  // closed, suborbital or escape
+};
+
+// A target's expected converged value(s): one per `vary` path, in its order.
+struct ExpectedTarget {
+  std::vector<ExpectedValue> values;
+};
+
 struct ExpectSettings {
-  std::vector<ExpectedValue> targets;  // targets[i] belongs to mission targets[i]
+  std::vector<ExpectedTarget> targets;  // targets[i] belongs to mission targets[i]
   std::optional<ExpectedState> final;
   std::vector<ExpectedStageState> stages;
+  std::optional<ExpectedInjection> injection;
   bool expect_failure = false;         // `status: failed`
   std::string reason_substring;        // with expect_failure: the reason must contain it
+  std::optional<ExpectedValue> capability;  // the payload capability, kg
 };
 
 struct MissionSettings {
@@ -116,9 +198,15 @@ struct MissionSettings {
   std::string description;
   EnvironmentSettings environment;
   IntegratorSettings integrator;
+  LaunchSettings launch;
   std::vector<StageSettings> stages;
   std::vector<TargetSettings> targets;
+  std::optional<LaunchSiteSettings> launch_site;
   std::optional<ExpectSettings> expect;
+  // The vehicle form: `stages` were derived from it (vehicle/derive_stages.h); after changing it,
+  // derive them again with derive_stages(MissionSettings&).
+  std::optional<VehicleSettings> vehicle;
+  std::optional<CapabilitySettings> capability;  // solve for the largest payload instead
 };
 
 }  // namespace ascent

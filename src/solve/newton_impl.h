@@ -57,19 +57,23 @@ NewtonResult newton_solve(const NewtonSettings& settings, Trial&& trial) {
     }
 
     // Backtracking: halve the step until the scaled residual decreases (at most 10 halvings; the
-    // last candidate is taken regardless, so a flat residual cannot stall the iteration).
+    // last candidate is taken regardless, so a flat residual cannot stall the iteration). A
+    // candidate whose trial fails (a value out of its range, a flight that crashes) says only that
+    // the step went too far, as a nearly singular Jacobian's first step often does: those are
+    // halved on, up to 40 times (1e-12 of the Newton step), before the solve stops.
+    constexpr int kHalvings = 10, kFailedHalvings = 40;
     const double norm = scaled_norm(f, settings.goal_scale);
     double lambda = 1.0;
     std::vector<double> x_next(n), f_next;
     for (int halving = 0;; ++halving) {
       for (std::size_t j = 0; j < n; ++j) x_next[j] = x[j] + lambda * step[j];
       const bool ok = fly(x_next, f_next);
-      if (!ok && halving == 10) {
+      if (!ok && halving == kFailedHalvings) {
         result.iterations.push_back({x_next, {}});
         result.status = NewtonStatus::trial_failed;
         return result;
       }
-      if (ok && (scaled_norm(f_next, settings.goal_scale) < norm || halving == 10)) break;
+      if (ok && (scaled_norm(f_next, settings.goal_scale) < norm || halving >= kHalvings)) break;
       lambda /= 2.0;
     }
     bool converged = true;

@@ -4,13 +4,18 @@
 
 #include <fmt/format.h>
 
+#include "analysis/angle_of_attack_watch.h"
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
 #include "physics/forces.h"
 #include "physics/loss_budget.h"
 #include "physics/state.h"
+#include "solve/payload_capability.h"
 #include "solve/secant.h"
 #include "solve/stage_parameter.h"
+#include "solve/newton.h"
+#include "analysis/injection.h"
+#include "output/si_units.h"
 
 namespace ascent {
 namespace {
@@ -38,8 +43,11 @@ const char* goal_unit(GoalKind goal) {
 const char* failure_words(Termination termination) {
   switch (termination) {
     case Termination::ground_impact: return "ground impact";
+    case Termination::no_lift_off: return "no lift-off: the thrust does not exceed the weight at launch";
     case Termination::mass_exhausted: return "mass exhausted";
     case Termination::non_finite_state: return "the state became non-finite";
+    case Termination::integration_failed:
+      return "the adaptive integrator could not meet its tolerance (the step size fell to rounding)";
     default: return termination_name(termination);
   }
 }
@@ -51,9 +59,11 @@ StateRecord record(const FlightPlan& plan, std::size_t stage_index, double stage
           stage.initial_mass_kg - stage.mass_flow_kg_s * stage_time_s};
 }
 
+constexpr double kStandardGravity_m_s2 = 9.80665;
+
 TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
-                             const State& state) {
-  const ForceSample f = evaluate_forces(plan.stages[i].model, plan.environment, stage_time_s, state);
+                             const BudgetedState& x) {
+  const ForceSample f = evaluate_forces(plan.stages[i].model, plan.environment, stage_time_s, x.state);
   TrajectoryRow row;
   row.stage_index = i;
   row.state = point;
@@ -63,21 +73,26 @@ TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage
   row.lift_n = f.lift_per_sin_alpha_n * std::sin(f.alpha_rad);
   row.mach = f.mach;
   row.dynamic_pressure_pa = f.dynamic_pressure_pa;
+  row.ideal_delta_v_m_s = x.losses.ideal_m_s;
+  row.gravity_loss_m_s = x.losses.gravity_m_s;
+  row.drag_loss_m_s = x.losses.drag_m_s;
+  row.steering_loss_m_s = x.losses.steering_m_s;
+  row.back_pressure_loss_m_s = x.losses.back_pressure_m_s;
+  // The sensed acceleration: thrust along the axis (at alpha to the flight path), drag against
+  // the flight path, lift across it; gravity excluded.
+  const double along = row.thrust_n * std::cos(row.alpha_rad) - row.drag_n;
+  const double across = row.thrust_n * std::sin(row.alpha_rad) + row.lift_n;
+  row.acceleration_g = std::hypot(along, across) / point.mass_kg / kStandardGravity_m_s2;
   return row;
 }
-
-constexpr double kStandardGravity_m_s2 = 9.80665;
 
 void track_peak(Peak& peak, double value, double time_s, const std::string& stage) {
   if (peak.stage.empty() || value > peak.value) peak = {value, time_s, stage};
 }
 
 void track_events(FlightEvents& events, const TrajectoryRow& row, const std::string& stage) {
-  const double along = row.thrust_n * std::cos(row.alpha_rad) - row.drag_n;
-  const double across = row.thrust_n * std::sin(row.alpha_rad) + row.lift_n;
-  const double acceleration_g = std::hypot(along, across) / row.state.mass_kg / kStandardGravity_m_s2;
   track_peak(events.max_dynamic_pressure_pa, row.dynamic_pressure_pa, row.state.time_s, stage);
-  track_peak(events.max_acceleration_g, acceleration_g, row.state.time_s, stage);
+  track_peak(events.max_acceleration_g, row.acceleration_g, row.state.time_s, stage);
   track_peak(events.max_q_alpha_pa_rad, row.dynamic_pressure_pa * std::fabs(row.alpha_rad), row.state.time_s, stage);
 }
 
@@ -112,6 +127,21 @@ void fail_flight(Summary& summary, const MissionSettings& mission, const FlightO
                                outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0, context);
 }
 
+// "v1: r1, v2: r2, ...", every trial of a failed target for its message; a long list keeps the two
+// guesses and the last ten trials, which say where it went.
+std::string iterates_text(const std::vector<Iterate>& iterations) {
+  constexpr std::size_t kShown = 12;
+  std::string text;
+  for (std::size_t i = 0; i < iterations.size(); ++i) {
+    if (iterations.size() > kShown && i >= 2 && i < iterations.size() - (kShown - 2)) {
+      if (i == 2) text += ", ...";
+      continue;
+    }
+    text += fmt::format("{}{}: {}", i == 0 ? "" : ", ", iterations[i].value, iterations[i].residual);
+  }
+  return text;
+}
+
 // Where a target's trials start: the report's STORE, the state at the start of the first stage
 // its variable affects, flown with every earlier target's converged value in place.
 struct StoredState {
@@ -123,49 +153,53 @@ struct StoredState {
 bool solve_target(const MissionSettings& mission, std::size_t target_index, const StoredState& stored,
                   std::vector<StageSettings>& stages, const SolveObservers& observers, Summary& summary) {
   const TargetSettings& target = mission.targets[target_index];
+  const TargetVariable& variable = target.vary.front();
+  const TargetGoal& goal = target.goals.front();
   TargetResult& result = summary.targets.emplace_back();
-  result.vary_path = target.vary_path;
+  result.vary_paths = {variable.path};
 
   std::vector<StageSettings> trial_stages = stages;
   std::optional<FlightOutcome> failed_flight;
   std::string out_of_range;
   double out_of_range_value = 0.0;
   auto trial = [&](double value, double& residual) {
-    StageSettings& varied = trial_stages[target.vary.stage_index];
-    set_stage_parameter(varied, target.vary.field, value);
+    StageSettings& varied = trial_stages[variable.parameter.stage_index];
+    set_stage_parameter(varied, variable.parameter.field, value);
     out_of_range = stage_out_of_range(varied);
     if (!out_of_range.empty()) {
       out_of_range_value = value;
       return false;
     }
-    const FlightPlan plan = make_flight_plan(mission.environment, trial_stages);
+    const FlightPlan plan = make_flight_plan(mission, trial_stages);
     const FlightOutcome outcome =
         fly_stages(plan, stored.stage_index, target.at_stage_index, stored.state, NoFlightObserver{});
     if (outcome.termination != Termination::ok) {
       failed_flight = outcome;
       return false;
     }
-    residual = goal_quantity(target.goal, outcome.state) - target.goal_value;
+    residual = goal_quantity(goal.kind, outcome.state) - goal.value;
     return true;
   };
   std::size_t trial_count = 0;
   auto on_trial = [&](double value, double residual, double next_value) {
-    if (observers.on_trial) observers.on_trial({target_index, ++trial_count, value, residual, next_value});
+    if (observers.on_trial) observers.on_trial({target_index, ++trial_count, {value}, {residual}, next_value});
   };
 
-  const SecantSettings secant{target.first_guess, target.second_guess, target.tolerance, target.max_iterations};
+  const SecantSettings secant{variable.start, target.second_guess, variable.tolerance, target.max_iterations};
   const SecantResult solved = secant_solve(secant, trial, on_trial);
-  result.iterations = solved.iterations;
-  result.value = solved.iterations.back().value;
-  result.residual = solved.iterations.back().residual;
+  for (const Iterate& it : solved.iterations) result.iterations.push_back({{it.value}, {it.residual}});
+  const double value = solved.iterations.back().value;
+  const double residual = solved.iterations.back().residual;
+  result.values = {value};
+  result.residuals = {residual};
 
   switch (solved.status) {
     case SecantStatus::converged: break;
     case SecantStatus::trial_failed:
       if (failed_flight) {
         fail_flight(summary, mission, *failed_flight,
-                    fmt::format(" in trial {} of target {} ({} = {})", trial_count, target_index + 1, target.vary_path,
-                                result.value));
+                    fmt::format(" in trial {} of target {} ({} = {})", trial_count, target_index + 1, variable.path,
+                                value));
       } else {
         summary.termination = Termination::parameter_out_of_range;
         summary.reason = fmt::format("trial value {} is out of range: {}", out_of_range_value, out_of_range);
@@ -175,41 +209,231 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
       summary.termination = Termination::equal_residuals;
       summary.reason = fmt::format("the last two trials gave the same residual {} {}: the secant step is "
                                              "undefined (the goal does not depend on the value here)",
-                                             result.residual, goal_unit(target.goal));
+                                             residual, goal_unit(goal.kind));
       return false;
     case SecantStatus::max_iterations:
       summary.termination = Termination::max_iterations;
       summary.reason = fmt::format("no convergence in {} secant updates (last value {}, residual {} {})",
-                                             target.max_iterations, result.value, result.residual,
-                                             goal_unit(target.goal));
+                                             target.max_iterations, value, residual,
+                                             goal_unit(goal.kind));
+      return false;
+    case SecantStatus::runaway_step:
+      summary.termination = Termination::runaway_step;
+      summary.reason = fmt::format(
+          "the secant step ran away: from {} the next iterate would be {}, farther than {} (100 times the guesses' "
+          "scale), so the goal hardly depends on the value there; iterates (value: residual {}): {}",
+          value, solved.runaway_next, secant_step_bound(secant), goal_unit(goal.kind),
+          iterates_text(solved.iterations));
       return false;
   }
   // The step-size test alone can stop far from the goal: the goal itself must hold.
-  if (!(std::fabs(result.residual) <= target.goal_tolerance)) {
+  if (!(std::fabs(residual) <= goal.tolerance)) {
     summary.termination = Termination::goal_missed;
     summary.reason = fmt::format("the secant step converged at {} but the goal misses by {} {} "
                                            "(goal_tolerance {} {})",
-                                           result.value, result.residual, goal_unit(target.goal),
-                                           target.goal_tolerance, goal_unit(target.goal));
+                                           value, residual, goal_unit(goal.kind),
+                                           goal.tolerance, goal_unit(goal.kind));
     return false;
   }
   result.converged = true;
-  set_stage_parameter(stages[target.vary.stage_index], target.vary.field, result.value);
+  set_stage_parameter(stages[variable.parameter.stage_index], variable.parameter.field, value);
   return true;
+}
+
+// "burn1.tilt.amplitude = -0.006 rad/s, burn2.tilt.amplitude = -0.007 rad/s".
+std::string values_text(const TargetSettings& target, const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    const char* unit = si_unit(target.vary[j].parameter.field);
+    out += fmt::format("{}{} = {}{}{}", j ? ", " : "", target.vary[j].path, values[j], *unit ? " " : "", unit);
+  }
+  return out;
+}
+
+// Newton's method converges quadratically near a root; when the last kStallUpdates updates did
+// not even halve the residuals (each in units of its goal tolerance, as the line search measures
+// them), it is sliding along a minimum of the miss instead.
+constexpr std::size_t kStallUpdates = 10;
+
+double scaled_residual(const TargetSettings& target, const TargetIterate& iterate) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < iterate.residuals.size(); ++i) {
+    const double r = iterate.residuals[i] / target.goals[i].tolerance;
+    sum += r * r;
+  }
+  return std::sqrt(sum);
+}
+
+bool newton_stalled(const TargetSettings& target, const std::vector<TargetIterate>& iterations) {
+  if (iterations.size() <= kStallUpdates) return false;
+  const double before = scaled_residual(target, iterations[iterations.size() - 1 - kStallUpdates]);
+  const double after = scaled_residual(target, iterations.back());
+  return !(after < 0.5 * before);
+}
+
+// "flight_path_angle 1.2e-07 rad, altitude -3.5 m".
+std::string residuals_text(const TargetSettings& target, const std::vector<double>& residuals) {
+  std::string out;
+  for (std::size_t i = 0; i < residuals.size(); ++i) {
+    out += fmt::format("{}{} {} {}", i ? ", " : "", goal_name(target.goals[i].kind), residuals[i],
+                       si_unit(target.goals[i].kind));
+  }
+  return out;
+}
+
+// Solves one target that varies a list by Newton's method (solve/newton.h), from `start`, for as
+// many goals; every trial flight (the Jacobian's columns and the line search's candidates too)
+// goes to the live log, the summary keeps the accepted iterates. On success writes the converged
+// values into `stages`.
+bool solve_newton_target(const MissionSettings& mission, std::size_t target_index, const StoredState& stored,
+                         std::vector<StageSettings>& stages, const SolveObservers& observers, Summary& summary) {
+  const TargetSettings& target = mission.targets[target_index];
+  const std::size_t n = target.vary.size();
+  const std::vector<double> no_residuals(n, std::numeric_limits<double>::quiet_NaN());
+  TargetResult& result = summary.targets.emplace_back();
+  result.several = true;
+  for (const TargetVariable& v : target.vary) result.vary_paths.push_back(v.path);
+
+  std::vector<StageSettings> trial_stages = stages;
+  std::optional<FlightOutcome> failed_flight;
+  std::string out_of_range;
+  std::size_t trial_count = 0;
+  auto report = [&](const std::vector<double>& values, const std::vector<double>& residuals) {
+    if (observers.on_trial) {
+      observers.on_trial({target_index, ++trial_count, values, residuals, std::numeric_limits<double>::quiet_NaN()});
+    }
+  };
+  auto trial = [&](const std::vector<double>& values, std::vector<double>& residuals) {
+    for (std::size_t j = 0; j < n; ++j) {
+      set_stage_parameter(trial_stages[target.vary[j].parameter.stage_index], target.vary[j].parameter.field, values[j]);
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::string problem = stage_out_of_range(trial_stages[target.vary[j].parameter.stage_index]);
+      if (!problem.empty()) {
+        out_of_range = fmt::format("trial values ({}) are out of range: {}", values_text(target, values), problem);
+        report(values, no_residuals);
+        return false;
+      }
+    }
+    const FlightPlan plan = make_flight_plan(mission, trial_stages);
+    const FlightOutcome outcome =
+        fly_stages(plan, stored.stage_index, target.at_stage_index, stored.state, NoFlightObserver{});
+    if (outcome.termination != Termination::ok) {
+      failed_flight = outcome;
+      report(values, no_residuals);
+      return false;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      residuals[i] = goal_quantity(target.goals[i].kind, outcome.state) - target.goals[i].value;
+    }
+    report(values, residuals);
+    return true;
+  };
+
+  NewtonSettings settings;
+  for (const TargetVariable& v : target.vary) {
+    settings.start.push_back(v.start);
+    settings.tolerance.push_back(v.tolerance);
+  }
+  for (const TargetGoal& g : target.goals) settings.goal_scale.push_back(g.tolerance);
+  settings.max_iterations = target.max_iterations;
+  const NewtonResult solved = newton_solve(settings, trial);
+  for (const NewtonIterate& it : solved.iterations) {
+    result.iterations.push_back({it.values, it.residuals.empty() ? no_residuals : it.residuals});
+  }
+  result.values = result.iterations.back().values;
+  result.residuals = result.iterations.back().residuals;
+  const std::string at = mission.stages[target.at_stage_index].id;
+
+  switch (solved.status) {
+    case NewtonStatus::converged: break;
+    case NewtonStatus::trial_failed:
+      if (failed_flight) {
+        fail_flight(summary, mission, *failed_flight,
+                    fmt::format(" in trial {} of target {} ({})", trial_count, target_index + 1,
+                                values_text(target, result.values)));
+      } else {
+        summary.termination = Termination::parameter_out_of_range;
+        summary.reason = out_of_range;
+      }
+      return false;
+    case NewtonStatus::singular_jacobian:
+      summary.termination = Termination::singular_jacobian;
+      summary.reason = fmt::format(
+          "the Jacobian is singular at {}: the goals at the end of {} do not depend independently on these values "
+          "(a value that moves no goal, or two that move them alike); residuals {}",
+          values_text(target, result.values), at, residuals_text(target, result.residuals));
+      return false;
+    case NewtonStatus::max_iterations:
+      if (newton_stalled(target, result.iterations)) {
+        // Many updates that no longer reduce the residuals: a minimum of the miss that is not a
+        // root, so the goals cannot all be met with these values (from here).
+        summary.termination = Termination::goal_missed;
+        summary.reason = fmt::format(
+            "the goals look unreachable: in {} Newton updates the residuals stopped decreasing (the last {} "
+            "reduced their scaled size by less than half), at {}; residuals {}",
+            target.max_iterations, kStallUpdates, values_text(target, result.values),
+            residuals_text(target, result.residuals));
+        return false;
+      }
+      summary.termination = Termination::max_iterations;
+      summary.reason = fmt::format("no convergence in {} Newton updates (last {}; residuals {})", target.max_iterations,
+                                   values_text(target, result.values), residuals_text(target, result.residuals));
+      return false;
+  }
+  // The steps fell below tolerance; the goals themselves must hold. When they do not, the
+  // iteration has stalled where the residual is smallest: no values reach these goals.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::fabs(result.residuals[i]) <= target.goals[i].tolerance) continue;
+    summary.termination = Termination::goal_missed;
+    summary.reason = fmt::format(
+        "Newton's steps fell below tolerance at {} but the goals miss (residuals {}; goal_tolerance of {} {} {}): "
+        "the step tolerance is too coarse for these goals, or the goals are unreachable with these values",
+        values_text(target, result.values), residuals_text(target, result.residuals), goal_name(target.goals[i].kind),
+        target.goals[i].tolerance, si_unit(target.goals[i].kind));
+    return false;
+  }
+  result.converged = true;
+  for (std::size_t j = 0; j < n; ++j) {
+    set_stage_parameter(stages[target.vary[j].parameter.stage_index], target.vary[j].parameter.field, result.values[j]);
+  }
+  return true;
+}
+
+
+// The final flight without details: the bare state, flown to the same numbers, each stage's end
+// recorded.
+void fly_final_states(const MissionSettings& mission, const std::vector<StageSettings>& stages, Summary& summary) {
+  const FlightPlan plan = make_flight_plan(mission, stages);
+  std::vector<StateRecord> stage_ends(stages.size());
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const State& x) {
+    stage_ends[i] = record(plan, i, stage_time_s, time_s, x);
+  };
+  const FlightOutcome outcome = fly_stages(plan, 0, stages.size() - 1, launch_state(), observe);
+  if (outcome.termination != Termination::ok) {
+    fail_flight(summary, mission, outcome, "");
+    return;
+  }
+  for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, stage_ends[i]});
+  summary.final = stage_ends.back();
 }
 
 }  // namespace
 
 Summary solve_mission(const MissionSettings& mission, const SolveObservers& observers) {
+  // The payload capability solves this whole pipeline once per payload (without the block).
+  if (mission.capability) return solve_payload_capability(mission, observers);
   Summary summary;
   summary.mission = mission.name;
   std::vector<StageSettings> stages = mission.stages;
 
   StoredState stored;
   for (std::size_t k = 0; k < mission.targets.size(); ++k) {
-    const std::size_t first = mission.targets[k].vary.stage_index;
+    const TargetSettings& target = mission.targets[k];
+    std::size_t first = target.vary.front().parameter.stage_index;  // the first stage its values affect
+    for (const TargetVariable& v : target.vary) first = std::min(first, v.parameter.stage_index);
     if (first > stored.stage_index) {
-      const FlightPlan plan = make_flight_plan(mission.environment, stages);
+      const FlightPlan plan = make_flight_plan(mission, stages);
       const FlightOutcome outcome = fly_stages(plan, stored.stage_index, first - 1, stored.state, NoFlightObserver{});
       if (outcome.termination != Termination::ok) {
         fail_flight(summary, mission, outcome, fmt::format(", flying to where target {} starts", k + 1));
@@ -217,23 +441,35 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
       }
       stored = {first, outcome.state};
     }
-    if (!solve_target(mission, k, stored, stages, observers, summary)) return summary;
+    const bool solved = target.method == TargetMethod::secant
+                            ? solve_target(mission, k, stored, stages, observers, summary)
+                            : solve_newton_target(mission, k, stored, stages, observers, summary);
+    if (!solved) return summary;
   }
 
   // The final flight, from launch, with every converged value in place.
-  const FlightPlan plan = make_flight_plan(mission.environment, stages);
+  if (!observers.final_flight_details) {
+    fly_final_states(mission, stages, summary);
+    summary.injections = launch_site_injections(mission, summary);
+    return summary;
+  }
+  const FlightPlan plan = make_flight_plan(mission, stages);
   const std::size_t last = stages.size() - 1;
   std::vector<StateRecord> stage_ends(stages.size());
   FlightEvents events;
+  AngleOfAttackWatch fit_range;
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const BudgetedState& x) {
     const StateRecord point = record(plan, i, stage_time_s, time_s, x.state);
     stage_ends[i] = point;
-    const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x.state);
+    const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x);
     track_events(events, row, mission.stages[i].id);
+    fit_range.observe(mission.stages[i].id, time_s, row.alpha_rad, row.dynamic_pressure_pa,
+                      row.drag_n != 0.0 || row.lift_n != 0.0);
     if (observers.on_trajectory) observers.on_trajectory(row);
   };
   BudgetedState end;
   const FlightOutcome outcome = fly_stages(plan, 0, last, BudgetedState{launch_state(), {}}, observe, &end);
+  summary.angle_of_attack_warnings = fit_range.warnings();
   if (outcome.termination != Termination::ok) {
     fail_flight(summary, mission, outcome, "");
     return summary;
@@ -242,6 +478,7 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
   summary.final = stage_ends[last];
   summary.budget = loss_budget(stages, end.losses);
   summary.events = events;
+  summary.injections = launch_site_injections(mission, summary);
   return summary;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 #include "settings/mission_settings.h"
 #include "solve/summary.h"
@@ -20,20 +21,33 @@ struct TrajectoryRow {
   double lift_n = 0.0;   // dC_L/dalpha q S sin(alpha), the Eq. (17) term
   double mach = 0.0;     // NaN where undefined (rho = 0)
   double dynamic_pressure_pa = 0.0;
+  // Extras after the contract's columns. The velocity budget so far (physics/loss_budget.h),
+  // integrated from launch, so ideal - the four losses = speed at every row, to rounding.
+  double ideal_delta_v_m_s = 0.0;  // integral of T_vac / M
+  double gravity_loss_m_s = 0.0;   // integral of g sin(psi)
+  double drag_loss_m_s = 0.0;      // integral of D / M
+  double steering_loss_m_s = 0.0;  // integral of (T / M)(1 - cos alpha)
+  double back_pressure_loss_m_s = 0.0;  // integral of (T_vac - T) / M
+  double acceleration_g = 0.0;     // sensed: |thrust + lift + drag| / M over g0 = 9.80665 m/s^2
 };
 
 // A target's trial: `value` flown, giving `residual`. `index` counts trials from 1.
 struct TrialEvent {
   std::size_t target_index = 0;
   std::size_t index = 0;
-  double value = 0.0;
-  double residual = 0.0;
-  double next_value = 0.0;  // the secant's next iterate; NaN for the two guesses
+  std::vector<double> values;     // one per `vary` path
+  std::vector<double> residuals;  // one per goal; NaN where the trial failed
+  double next_value = 0.0;  // the secant's next iterate; NaN for the two guesses and for Newton
 };
 
 struct SolveObservers {
   std::function<void(const TrialEvent&)> on_trial;          // the live iteration log
   std::function<void(const TrajectoryRow&)> on_trajectory;  // rows of the final flight only
+  // false: the final flight records only each stage's end and the final state (bit for bit the
+  // same), without trajectory rows, budget or events: all that a sweep's row needs, and cheaper.
+  bool final_flight_details = true;
+  // With a capability block: each payload flown, after its targeting (solve/payload_capability.h).
+  std::function<void(const CapabilityTrial&)> on_capability_trial;
 };
 
 Summary solve_mission(const MissionSettings& mission, const SolveObservers& observers = {});

@@ -6,17 +6,24 @@
 #include <string>
 #include <vector>
 
+#include "analysis/orbit_elements.h"
+
 namespace ascent {
 
 enum class Termination {
   ok,
   ground_impact,           // altitude below zero after lift-off
+  no_lift_off,             // at rest on the ground with thrust not above weight (flight/lift_off.h)
   mass_exhausted,          // mass not positive during a flight
   non_finite_state,        // a state component became NaN or infinite
   equal_residuals,         // secant step with y == y_prev: the next iterate is undefined
   max_iterations,          // the secant method did not converge in max_iterations updates
   parameter_out_of_range,  // a trial drove a duration or a mass out of its range
   goal_missed,             // the step converged but the goal misses by more than goal_tolerance
+  singular_jacobian,       // Newton's method: the goals do not depend independently on the values
+  runaway_step,            // a secant step far beyond the guesses' scale (solve/secant.h): not flown
+  integration_failed,      // dopri5: the step size fell to rounding before the tolerance was met
+  capability_not_bracketed,  // the capability bracket's lower payload misses the goal, or its upper one reaches it
 };
 
 // "ok", "ground_impact", ...: the stable machine-readable name written into summary.json.
@@ -32,18 +39,33 @@ struct StateRecord {
   double mass_kg = 0.0;
 };
 
+// One trial of the secant method (solve/secant.h).
 struct Iterate {
   double value = 0.0;     // the varied value, SI
   double residual = 0.0;  // goal quantity minus goal value, SI
 };
 
-struct TargetResult {
-  std::string vary_path;
-  double value = 0.0;     // the last iterate, flown once more
-  bool converged = false;
-  double residual = 0.0;  // of `value`
-  std::vector<Iterate> iterations;  // every trial flown, the two guesses first
+// One iterate of a target, either method: a value per `vary` path, a residual per goal.
+struct TargetIterate {
+  std::vector<double> values;     // SI, in the order of `vary`
+  std::vector<double> residuals;  // goal quantity minus goal value, SI, in the order of the goals;
+                                  // NaN where the trial failed
 };
+
+struct TargetResult {
+  std::vector<std::string> vary_paths;  // as written, in order: one for the secant method
+  bool several = false;            // `vary` was a list (Newton's method): the JSON shows lists
+  std::vector<double> values;      // the last iterate, flown once more
+  bool converged = false;
+  std::vector<double> residuals;   // of `values`, in the order of the target's goals
+  // The secant method: every trial flown, the two guesses first. Newton's method: the accepted
+  // iterates, the start first (the Jacobian's and the line search's trials are in the live log).
+  std::vector<TargetIterate> iterations;
+};
+
+// The paths a target varied, as messages show them: "burn1.tilt.amplitude" or
+// "burn1.tilt.amplitude, burn2.tilt.amplitude".
+std::string vary_text(const TargetResult& target);
 
 struct StageEnd {
   std::string id;
@@ -78,6 +100,52 @@ struct FlightEvents {
   Peak max_q_alpha_pa_rad;
 };
 
+// The final state as an inertial observer sees it (Eq. 25-26, generalised to any flight-path
+// angle) and the two-body orbit it enters, for one launch azimuth (analysis/injection.h). A
+// post-hoc correction, like the report's: an approximation of about 1e-3 on speed.
+struct Injection {
+  double launch_azimuth_rad = 0.0;              // a0, from north through east
+  double rotation_speed_m_s = 0.0;              // v0 = omega_E (R + y1) cos L0
+  double inertial_speed_m_s = 0.0;
+  double inertial_flight_path_angle_rad = 0.0;
+  double inertial_azimuth_rad = 0.0;            // 0 to 2 pi, from north through east
+  double inclination_rad = 0.0;                 // cos i = sin a cos L0 (Eq. 26)
+  OrbitKind orbit = OrbitKind::closed;
+  double semi_major_axis_m = 0.0;               // negative for an escape orbit
+  double eccentricity = 0.0;
+  double perigee_altitude_m = 0.0;              // below 0 for a suborbital one
+  double apogee_altitude_m = 0.0;               // NaN for an escape orbit
+  double period_s = 0.0;                        // NaN unless closed
+};
+
+// The final flight flew at an angle of attack outside the range where the aerodynamic fits hold
+// while q mattered (analysis/angle_of_attack_watch.h): a warning, not a failure.
+struct AngleOfAttackWarning {
+  std::string stage;
+  double start_time_s = 0.0;  // the episode's first and last mesh points beyond the limit
+  double end_time_s = 0.0;
+  double time_s = 0.0;        // where |alpha| was largest in it
+  double alpha_rad = 0.0;     // there
+  double dynamic_pressure_pa = 0.0;  // there
+};
+
+// One payload the capability search flew (solve/payload_capability.h).
+struct CapabilityTrial {
+  double payload_kg = 0.0;
+  bool reached = false;          // every target converged and the condition held
+  std::optional<double> margin;  // the condition's value less its minimum, SI; absent if the targets failed
+  std::string reason;            // why it did not reach; empty when it did
+};
+
+// The payload capability: the largest payload shown to reach the goal, bracketed from above by
+// the smallest shown not to; the rest of the Summary is the flight at `payload_kg`.
+struct CapabilityResult {
+  double payload_kg = 0.0;
+  double not_reaching_kg = 0.0;
+  double margin = 0.0;                  // at payload_kg, SI
+  std::vector<CapabilityTrial> trials;  // in the order flown: the bracket's ends, then each bisection
+};
+
 struct Summary {
   std::string mission;
   Termination termination = Termination::ok;
@@ -90,6 +158,10 @@ struct Summary {
   std::optional<StateRecord> final;   // end of the last stage of the final flight
   std::optional<LossBudget> budget;   // of the final flight
   std::optional<FlightEvents> events; // of the final flight
+  std::vector<AngleOfAttackWarning> angle_of_attack_warnings;  // of the final flight, in time order
+  // With a launch_site, of the final flight: one per launch azimuth, in the order given.
+  std::vector<Injection> injections;
+  std::optional<CapabilityResult> capability;  // with a capability block
 
   bool ok() const { return termination == Termination::ok; }
 };

@@ -15,7 +15,10 @@ expect_entries "$outdir" "summary.json trajectory.csv"
 # stage one row per step and, from the second stage on, its start row, so that each stage
 # boundary appears twice (mass, thrust and alpha jump there): the sum of (1 + intervals).
 csv="$outdir/trajectory.csv"
-[[ $(head -1 "$csv") == "stage,time_s,speed_km_s,flight_path_angle_rad,altitude_km,range_km,mass_kg,alpha_rad,thrust_n,drag_n,lift_n,mach,dynamic_pressure_pa" ]] ||
+# The contract's 13 columns first, then the extras (the loss budget and the acceleration).
+contract_columns="stage,time_s,speed_km_s,flight_path_angle_rad,altitude_km,range_km,mass_kg,alpha_rad,thrust_n,drag_n,lift_n,mach,dynamic_pressure_pa"
+extra_columns="ideal_delta_v_km_s,gravity_loss_km_s,drag_loss_km_s,steering_loss_km_s,back_pressure_loss_km_s,acceleration_g"
+[[ $(head -1 "$csv") == "$contract_columns,$extra_columns" ]] ||
   fail "CSV header is '$(head -1 "$csv")'"
 intervals_sum=0
 stage_count=0
@@ -29,7 +32,7 @@ rows=$(($(wc -l <"$csv") - 1))
   fail "trajectory.csv has $rows rows, expected $stage_count + $intervals_sum (stage starts, steps)"
 [[ $(sed -n 2p "$csv" | cut -d, -f1-3) == "burn1,0,0" ]] || fail "first row is not burn1 at t = 0, v = 0: $(sed -n 2p "$csv")"
 [[ $(tail -1 "$csv" | cut -d, -f1-2) == "coast2,290" ]] || fail "last row is not coast2 at t = 290 s: $(tail -1 "$csv")"
-awk -F, 'NR > 1 && NF != 13 { exit 1 }' "$csv" || fail "a trajectory row does not have 13 fields"
+awk -F, 'NR > 1 && NF != 19 { exit 1 }' "$csv" || fail "a trajectory row does not have 19 fields"
 "$PYTHON" - "$csv" <<'PY' || fail "trajectory.csv stage column or times are not as flown"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

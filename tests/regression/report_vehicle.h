@@ -48,14 +48,10 @@ inline MissionSettings report_mission(std::optional<TiltSettings> burn1_tilt, st
 
 inline TargetSettings psi_target(std::size_t stage_index, StageField field, double g1, double g2) {
   TargetSettings t;
-  t.vary = {stage_index, field};
-  t.first_guess = g1;
+  t.vary = {{"", {stage_index, field}, g1, 2e-6}};
   t.second_guess = g2;
   t.at_stage_index = 3;
-  t.goal = GoalKind::flight_path_angle;
-  t.goal_value = 0.0;
-  t.tolerance = 2e-6;
-  t.goal_tolerance = 1e-6;
+  t.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
   return t;
 }
 

@@ -79,7 +79,7 @@ void expect_iterates(const TargetResult& target, const std::vector<double>& prin
   // iterations[0], [1] are the two guesses; the secant iterates follow.
   ASSERT_EQ(target.iterations.size(), printed_iterates.size() + 2);
   for (std::size_t i = 0; i < printed_iterates.size(); ++i)
-    EXPECT_NEAR(target.iterations[i + 2].value, printed_iterates[i], 5e-5 * std::fabs(printed_iterates[i]))
+    EXPECT_NEAR(target.iterations[i + 2].values[0], printed_iterates[i], 5e-5 * std::fabs(printed_iterates[i]))
         << "secant iterate " << i + 1;
 }
 
@@ -99,8 +99,8 @@ TEST(AppendixD, Run1TrialsMatchThePrintedBurnoutStates) {
   const Flown flown = fly(run1());
   const TargetResult& target = flown.summary.targets.at(0);
   // trial -0.001 -> psi 1.261; trial -0.005 -> psi 0.3612 (goal 0, so residual = psi).
-  expect_printed(target.iterations.at(0).residual, "1.261", "psi of trial -0.001");
-  expect_printed(target.iterations.at(1).residual, "0.3612", "psi of trial -0.005");
+  expect_printed(target.iterations.at(0).residuals[0], "1.261", "psi of trial -0.001");
+  expect_printed(target.iterations.at(1).residuals[0], "0.3612", "psi of trial -0.005");
 }
 
 TEST(AppendixD, Run1SecantIteratesAndConvergedAmplitude) {
@@ -109,7 +109,7 @@ TEST(AppendixD, Run1SecantIteratesAndConvergedAmplitude) {
   const TargetResult& target = flown.summary.targets.at(0);
   EXPECT_TRUE(target.converged);
   expect_iterates(target, {-6.6051209e-3, -7.7368819e-3, -8.0332990e-3, -8.0669290e-3, -8.0676834e-3});
-  EXPECT_NEAR(target.value, -8.06768e-3, 2e-5 * 8.06768e-3);
+  EXPECT_NEAR(target.values[0], -8.06768e-3, 2e-5 * 8.06768e-3);
 }
 
 TEST(AppendixD, Run1PrintedMeshRowsOfTheConvergedRun) {
@@ -128,10 +128,10 @@ TEST(AppendixD, Run2StoredStateTrialsAndConvergedRun) {
   const Flown flown = fly(run2_or_3(-0.006, -0.008));
   ASSERT_TRUE(flown.summary.ok()) << flown.summary.reason;
   const TargetResult& target = flown.summary.targets.at(0);
-  expect_printed(target.iterations.at(0).residual, "-0.09422", "psi of trial -0.01");
-  expect_printed(target.iterations.at(1).residual, "-0.03063", "psi of trial -0.008");
+  expect_printed(target.iterations.at(0).residuals[0], "-0.09422", "psi of trial -0.01");
+  expect_printed(target.iterations.at(1).residuals[0], "-0.03063", "psi of trial -0.008");
   expect_iterates(target, {-7.03695245e-3, -7.03464435e-3, -7.03464427e-3});
-  EXPECT_NEAR(target.value, -7.034643e-3, 2e-5 * 7.034643e-3);
+  EXPECT_NEAR(target.values[0], -7.034643e-3, 2e-5 * 7.034643e-3);
   expect_rows(flown, {{130, "2.033", "0.5209", "64.98", "74.92"},
                       {145, "2.247", "0.4631", "80.12", nullptr},
                       {290, "8.063", nullptr, "155.6", "719.5"}});
@@ -141,10 +141,10 @@ TEST(AppendixD, Run3ConvergedRun) {
   const Flown flown = fly(run2_or_3(-0.005, -0.013));
   ASSERT_TRUE(flown.summary.ok()) << flown.summary.reason;
   const TargetResult& target = flown.summary.targets.at(0);
-  expect_printed(target.iterations.at(0).residual, "0.02714", "psi of trial -0.01");
-  expect_printed(target.iterations.at(1).residual, "-0.07398", "psi of trial -0.013");
+  expect_printed(target.iterations.at(0).residuals[0], "0.02714", "psi of trial -0.01");
+  expect_printed(target.iterations.at(1).residuals[0], "-0.07398", "psi of trial -0.013");
   expect_iterates(target, {-1.0805297e-2, -1.0807070e-2});
-  EXPECT_NEAR(target.value, -1.08071e-2, 2e-5 * 1.08071e-2);
+  EXPECT_NEAR(target.values[0], -1.08071e-2, 2e-5 * 1.08071e-2);
   expect_rows(flown, {{130, "1.973", "0.6559", "72.27", "65.55"}, {290, "7.801", nullptr, "188.5", "670.1"}});
 }
 
@@ -163,7 +163,7 @@ TEST(AppendixD, ExactUnitFactorsStayWithinTheContractTolerances) {
   for (const Case& c : cases) {
     const Flown flown = fly(c.mission);
     ASSERT_TRUE(flown.summary.ok()) << flown.summary.reason;
-    EXPECT_NEAR(flown.summary.targets.at(0).value, c.amplitude, 3e-4 * std::fabs(c.amplitude));
+    EXPECT_NEAR(flown.summary.targets.at(0).values[0], c.amplitude, 3e-4 * std::fabs(c.amplitude));
     expect_printed(flown.summary.final->speed_m_s / 1000.0, c.speed_km_s, "final speed");
     expect_printed(flown.summary.final->altitude_m / 1000.0, c.altitude_km, "final altitude");
     expect_printed(flown.summary.final->range_m / 1000.0, c.range_km, "final range");

@@ -42,13 +42,13 @@ void expect_keplerian_coast(const MissionSettings& mission, std::size_t coast_in
   const double kepler_s = kepler_time_to_apsis(mission.environment.gravitational_parameter_m3_s2,
                                                mission.environment.earth_radius_m + burnout.altitude_m,
                                                burnout.speed_m_s, burnout.flight_path_angle_rad);
-  EXPECT_NEAR(summary.targets.at(target_index).value, kepler_s, 2e-4);
+  EXPECT_NEAR(summary.targets.at(target_index).values[0], kepler_s, 2e-4);
 }
 
 MissionSettings problem3(double burn2_amplitude, double first_guess, double second_guess) {
   MissionSettings m = report_mission(TiltSettings{-0.006, 10, 25}, TiltSettings{burn2_amplitude, 5, 140});
   m.targets = {psi_target(3, StageField::duration, first_guess, second_guess)};
-  m.targets[0].tolerance = 1e-6;
+  m.targets[0].vary[0].tolerance = 1e-6;
   return m;
 }
 
@@ -67,17 +67,17 @@ TEST(CoastToApsis, Problem4SolvesBothCoastsInOrder) {
   MissionSettings m = report_mission(TiltSettings{-0.006, 10, 25}, TiltSettings{-0.0065, 5, 140});
   TargetSettings first_coast = psi_target(1, StageField::duration, 10, 20);
   first_coast.at_stage_index = 1;
-  first_coast.goal_value = 0.5;
-  first_coast.tolerance = 1e-6;
+  first_coast.goals[0].value = 0.5;
+  first_coast.vary[0].tolerance = 1e-6;
   TargetSettings last_coast = psi_target(3, StageField::duration, 10, 100);
-  last_coast.tolerance = 1e-6;
+  last_coast.vary[0].tolerance = 1e-6;
   m.targets = {first_coast, last_coast};
 
   const Summary summary = solve_mission(m);
   ASSERT_TRUE(summary.ok()) << summary.reason;
   EXPECT_NEAR(summary.stages.at(1).end.flight_path_angle_rad, 0.5, 1e-6);
   // The first coast's change moves every later stage: the last stage ends at the sum.
-  const double total_s = 120.0 + summary.targets[0].value + 150.0 + summary.targets[1].value;
+  const double total_s = 120.0 + summary.targets[0].values[0] + 150.0 + summary.targets[1].values[0];
   EXPECT_NEAR(summary.final->time_s, total_s, 1e-9);
   expect_keplerian_coast(m, 3, 1);
 }

@@ -21,8 +21,8 @@ MissionSettings mission() {
   m.stages[0].id = "burn1";
   m.stages[1].id = "coast1";
   TargetSettings target;
-  target.vary_path = "burn1.tilt.amplitude";
-  target.vary = {0, StageField::tilt_amplitude};
+  target.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, 0.0, 2e-6}};
+  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
   m.targets = {target};
   return m;
 }
@@ -30,7 +30,7 @@ MissionSettings mission() {
 Summary ok_summary() {
   Summary s;
   s.mission = "unit-mission";
-  s.targets.push_back({"burn1.tilt.amplitude", -0.0080625, true, 1e-9, {}});
+  s.targets.push_back({{"burn1.tilt.amplitude"}, false, {-0.0080625}, true, {1e-9}, {}});
   s.stages.push_back({"burn1", {120.0, 2000.0, 0.5, 40000.0, 30000.0, 60000.0}});
   s.stages.push_back({"coast1", {130.0, 8424.5, 0.0, 89520.0, 794000.0, 4536.0}});
   s.final = s.stages.back().end;
@@ -71,7 +71,7 @@ TEST(Expectations, EitherToleranceSuffices) {
 
 TEST(Expectations, TargetsStagesAndFinalAreAllCompared) {
   ExpectSettings expect;
-  expect.targets = {absolute(-0.008062, 1e-6)};
+  expect.targets = {{{absolute(-0.008062, 1e-6)}}};
   expect.final = ExpectedState{};
   expect.final->time = absolute(130.0, 1e-9);
   expect.final->mass = absolute(4536.0, 1e-9);
@@ -178,7 +178,7 @@ TEST(Expectations, MissesReadInPlainNumbers) {
 
 TEST(Expectations, PassDescriptionCountsTheValues) {
   ExpectSettings expect;
-  expect.targets = {absolute(-0.0080625, 0.0)};  // exact equality with no tolerance
+  expect.targets = {{{absolute(-0.0080625, 0.0)}}};  // exact equality with no tolerance
   expect.final = ExpectedState{};
   expect.final->speed = relative(8424.5, 0.0);
   const ExpectationResult result = check_expectations(expect, ok_summary(), mission());

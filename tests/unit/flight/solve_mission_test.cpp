@@ -34,9 +34,9 @@ using namespace ascent;
 MissionSettings duration_mission() {
   MissionSettings m = ascent::testing::report_mission(TiltSettings{-0.006, 10.0, 25.0}, TiltSettings{-0.007, 5.0, 140.0});
   TargetSettings t = ascent::testing::psi_target(1, StageField::duration, 10.0, 15.0);
-  t.vary_path = "coast1.duration";
+  t.vary[0].path = "coast1.duration";
   t.at_stage_index = 1;
-  t.goal_value = 0.5;
+  t.goals[0].value = 0.5;
   m.targets = {t};
   return m;
 }
@@ -51,7 +51,7 @@ TEST(FlightSolveMission, DurationTargetMovesLaterStagesInTime) {
   const Summary s = solve_mission(m, obs);
   ASSERT_TRUE(s.ok()) << s.reason;
   ASSERT_EQ(s.targets.size(), 1u);
-  const double d = s.targets[0].value;
+  const double d = s.targets[0].values[0];
   EXPECT_GT(d, 10.0);
   EXPECT_LT(d, 20.0);
 
@@ -79,17 +79,17 @@ TEST(FlightSolveMission, DurationTargetMovesLaterStagesInTime) {
   // Converged value = last iterate; its residual = the final flight's goal residual, exactly.
   ASSERT_FALSE(s.targets[0].iterations.empty());
   EXPECT_EQ(trials.size(), s.targets[0].iterations.size());
-  EXPECT_EQ(s.targets[0].value, s.targets[0].iterations.back().value);
-  EXPECT_EQ(s.targets[0].residual, s.targets[0].iterations.back().residual);
-  EXPECT_EQ(s.targets[0].residual, s.stages[1].end.flight_path_angle_rad - 0.5);
+  EXPECT_EQ(s.targets[0].values[0], s.targets[0].iterations.back().values[0]);
+  EXPECT_EQ(s.targets[0].residuals[0], s.targets[0].iterations.back().residuals[0]);
+  EXPECT_EQ(s.targets[0].residuals[0], s.stages[1].end.flight_path_angle_rad - 0.5);
   EXPECT_TRUE(s.targets[0].converged);
-  EXPECT_LE(std::fabs(s.targets[0].residual), 1e-6);
+  EXPECT_LE(std::fabs(s.targets[0].residuals[0]), 1e-6);
 }
 
 MissionSettings run2_mission() {
   MissionSettings m = ascent::testing::report_mission(TiltSettings{-0.006, 10.0, 25.0}, TiltSettings{-0.01, 5.0, 140.0});
   TargetSettings t = ascent::testing::psi_target(2, StageField::tilt_amplitude, -0.01, -0.008);
-  t.vary_path = "burn2.tilt.amplitude";
+  t.vary[0].path = "burn2.tilt.amplitude";
   m.targets = {t};
   return m;
 }
@@ -100,16 +100,16 @@ TEST(FlightSolveMission, ConvergedResidualIsTheFinalFlightsGoalResidualExactly) 
   ASSERT_TRUE(s.ok()) << s.reason;
   const TargetResult& t = s.targets[0];
   ASSERT_TRUE(t.converged);
-  EXPECT_EQ(t.value, t.iterations.back().value);
-  EXPECT_EQ(t.residual, t.iterations.back().residual);
+  EXPECT_EQ(t.values[0], t.iterations.back().values[0]);
+  EXPECT_EQ(t.residuals[0], t.iterations.back().residuals[0]);
   ASSERT_TRUE(s.final.has_value());
   // Trials flew stages 2..3 from the state stored at burn2's start; the final flight flies 0..3
   // from launch: the same doubles.
-  EXPECT_EQ(t.residual, s.final->flight_path_angle_rad - 0.0);
+  EXPECT_EQ(t.residuals[0], s.final->flight_path_angle_rad - 0.0);
 
   // The same, rebuilt by hand: the trial flight from the stored state with the converged value.
   std::vector<StageSettings> stages = m.stages;
-  stages[2].tilt->amplitude_rad_s = t.value;
+  stages[2].tilt->amplitude_rad_s = t.values[0];
   const FlightPlan plan = make_flight_plan(m.environment, stages);
   const FlightOutcome stored = fly_stages(plan, 0, 1, launch_state(), NoFlightObserver{});
   const FlightOutcome trial = fly_stages(plan, 2, 3, stored.state, NoFlightObserver{});
@@ -119,9 +119,9 @@ TEST(FlightSolveMission, ConvergedResidualIsTheFinalFlightsGoalResidualExactly) 
   EXPECT_EQ(trial.state.range_m, s.final->range_m);
 
   // Appendix D, Run 2: C = -7.034643e-3 (printed iterates -7.03695e-3, -7.03464e-3, -7.034643e-3).
-  EXPECT_NEAR(t.value, -7.034643e-3, 3e-4 * 7.034643e-3);
-  EXPECT_EQ(t.iterations[0].value, -0.01);
-  EXPECT_EQ(t.iterations[1].value, -0.008);
+  EXPECT_NEAR(t.values[0], -7.034643e-3, 3e-4 * 7.034643e-3);
+  EXPECT_EQ(t.iterations[0].values[0], -0.01);
+  EXPECT_EQ(t.iterations[1].values[0], -0.008);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(Overrides, ValuesAreYamlScalars) {
   EXPECT_EQ(load_with({{"name", "other"}}).name, "other");
   EXPECT_EQ(load_with({{"description", "yes"}}).description, "yes");
   const MissionSettings m = load_with({{"targets.1.guesses", "[-0.002, -0.003 rad/s]"}, {"targets.1.max_iterations", "7"}});
-  EXPECT_EQ(m.targets[0].first_guess, -0.002);
+  EXPECT_EQ(m.targets[0].vary[0].start, -0.002);
   EXPECT_EQ(m.targets[0].second_guess, -0.003);
   EXPECT_EQ(m.targets[0].max_iterations, 7);
 }
@@ -107,7 +107,8 @@ TEST(Overrides, ErrorsInAValueNameTheOverride) {
 TEST(Overrides, UnknownPathsAreSuggestedAPath) {
   const std::string expected =
       "expected a path to a value of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, "
-      "integrator.FIELD, targets.N.FIELD (N from 1), name or description";
+      "integrator.FIELD, targets.N.FIELD (N from 1), vehicle.payload, vehicle.STAGE_ID.FIELD, capability.FIELD, name or "
+      "description";
   EXPECT_EQ(error_of(minimal_mission(), {{"burn1.duraton", "5 s"}}),
             "--set: found the path \"burn1.duraton\", which this mission does not have, " + expected +
                 " (did you mean burn1.duration?)");

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "loader/field_table.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
 
@@ -25,6 +26,12 @@ using testing::kind_of;
 using testing::minimal_mission;
 
 MissionSettings load(const std::string& text) { return load_mission_text(text, "m.yaml"); }
+
+// The keys of a block as messages list them, from the table: these tests are about traps, not
+// about which keys a block has, so a new key must not break them.
+std::string keys_of_mission() { return loader::mission_block().key_list(); }
+std::string keys_of_stage() { return loader::mission_block().field("stages")->block->key_list(); }
+std::string keys_of_target() { return loader::mission_block().field("targets")->block->key_list(); }
 
 TEST(YamlTraps, YesIsAString) {
   EXPECT_EQ(error_of(edited(minimal_mission(), "thrust_ratio: 1.15\n    diameter: 3 m\n    intervals: 40",
@@ -82,8 +89,7 @@ TEST(YamlTraps, MergeKeysAreRejected) {
   EXPECT_EQ(kind_of(text), InputError::Kind::syntax);
   // Quoted, it is an ordinary (and here unknown) key.
   EXPECT_EQ(error_of(edited(minimal_mission(), "  - id: coast1\n", "  - id: coast1\n    '<<': 1\n")),
-            "m.yaml:19:5: coast1: found an unknown key \"<<\", expected one of id, duration, initial_mass, mass_flow, "
-            "vacuum_thrust, thrust_ratio, diameter, intervals, tilt");
+            "m.yaml:19:5: coast1: found an unknown key \"<<\", expected one of " + keys_of_stage());
 }
 
 TEST(YamlTraps, DuplicateKeysAreRejected) {
@@ -100,12 +106,10 @@ TEST(YamlTraps, OneDocumentPerFile) {
 
 TEST(YamlTraps, EmptyFiles) {
   const std::string expected =
-      "found an empty file (no YAML document), expected a mission: a mapping with keys name, description, environment, "
-      "integrator, stages, targets, expect";
+      "found an empty file (no YAML document), expected a mission: a mapping with keys " + keys_of_mission();
   EXPECT_EQ(error_of(""), "m.yaml: " + expected);
   EXPECT_EQ(error_of("# yaml-language-server: $schema=../schemas/mission.schema.json\n\n"), "m.yaml: " + expected);
-  EXPECT_EQ(error_of("~\n"), "m.yaml:1:1: found no value, expected a mission: a mapping with keys name, description, "
-                             "environment, integrator, stages, targets, expect");
+  EXPECT_EQ(error_of("~\n"), "m.yaml:1:1: found no value, expected a mission: a mapping with keys " + keys_of_mission());
 }
 
 TEST(YamlTraps, DeepNestingIsAnErrorNotACrash) {
@@ -118,12 +122,10 @@ TEST(YamlTraps, DeepNestingIsAnErrorNotACrash) {
 
 // A node that contains itself: the walker must not follow it, wherever it sits.
 TEST(YamlTraps, SelfReferencingAnchors) {
-  EXPECT_EQ(error_of("a: &x [*x]\n"), "m.yaml:1:1: found an unknown key \"a\", expected one of name, description, "
-                                      "environment, integrator, stages, targets, expect");
+  EXPECT_EQ(error_of("a: &x [*x]\n"), "m.yaml:1:1: found an unknown key \"a\", expected one of " + keys_of_mission());
   const std::string base = minimal_mission();
   EXPECT_EQ(error_of(base.substr(0, base.find("targets:")) + "targets: &t [*t]\n"),
-            "m.yaml:24:10: targets.1: found a list, expected a target: a mapping with keys vary, guesses, at, "
-            "flight_path_angle, altitude, speed, range, tolerance, max_iterations, goal_tolerance");
+            "m.yaml:24:10: targets.1: found a list, expected a target: a mapping with keys " + keys_of_target());
   EXPECT_EQ(error_of(edited(base, "guesses: [-0.001, -0.005]", "guesses: &g [*g, *g]")),
             // An alias is placed where its anchor is: the list itself, in column 14.
             "m.yaml:26:14: targets.1.guesses.1: found a list, expected a value of the varied value's kind: a number in "
@@ -152,12 +154,10 @@ TEST(YamlTraps, AliasBombsCostNothing) {
   EXPECT_EQ(error_of(minimal_mission() + alias_bomb("description")),
             "m.yaml:29:14: description: found a list, expected a string");
   EXPECT_EQ(error_of(minimal_mission() + alias_bomb("lol")),
-            "m.yaml:29:1: found an unknown key \"lol\", expected one of name, description, environment, integrator, "
-            "stages, targets, expect");
+            "m.yaml:29:1: found an unknown key \"lol\", expected one of " + keys_of_mission());
   const std::string base = minimal_mission();
   EXPECT_EQ(error_of(base.substr(0, base.find("targets:")) + alias_bomb("targets")),
-            "m.yaml:24:11: targets.1: found a list, expected a target: a mapping with keys vary, guesses, at, "
-            "flight_path_angle, altitude, speed, range, tolerance, max_iterations, goal_tolerance");
+            "m.yaml:24:11: targets.1: found a list, expected a target: a mapping with keys " + keys_of_target());
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 
@@ -170,7 +170,7 @@ TEST(YamlTraps, VeryLongStrings) {
             "m.yaml:29:1048577: found invalid YAML (illegal map value), expected a YAML 1.2 document");
   EXPECT_EQ(error_of(minimal_mission() + "? " + megabyte + "\n: 1\n"),
             "m.yaml:29:3: found an unknown key \"" + std::string(60, 'x') +
-                "\"..., expected one of name, description, environment, integrator, stages, targets, expect");
+                "\"..., expected one of " + keys_of_mission());
   EXPECT_EQ(error_of(edited(minimal_mission(), "name: fixture", "name: " + std::string(129, 'n'))),
             "m.yaml:4:7: name: found \"" + std::string(60, 'n') + "\"... (129 characters), expected a name matching "
             "[a-z0-9][a-z0-9._-]*, at most 128 characters");
@@ -196,6 +196,7 @@ TEST(YamlTraps, TextMustBePrintableUtf8) {
   EXPECT_EQ(load(crlf).stages[1].id, "coast1");
   EXPECT_EQ(error_of(edited(crlf, "intervals: 40", "intervals: 0")).substr(0, 13), "m.yaml:13:16:");
   EXPECT_EQ(load("\xEF\xBB\xBF" + minimal_mission()).name, "fixture");
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" + edited(minimal_mission(), "intervals: 40", "intervals: 0")).substr(0, 13), "m.yaml:13:16:");
   EXPECT_EQ(load(minimal_mission() + "description: caf\xC3\xA9\n").description, "caf\xC3\xA9");
 }
 

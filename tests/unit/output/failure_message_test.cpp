@@ -36,8 +36,8 @@ TEST(FailureMessage, TargetFailureNamesTheFirstUnconvergedTarget) {
   summary.mission = "m";
   summary.termination = Termination::max_iterations;
   summary.reason = "no convergence in 1 secant updates";
-  summary.targets.push_back({"burn1.tilt.amplitude", -0.008, true, 1e-9, {}});
-  summary.targets.push_back({"burn2.tilt.amplitude", -0.002, false, 0.3, {}});
+  summary.targets.push_back({{"burn1.tilt.amplitude"}, false, {-0.008}, true, {1e-9}, {}});
+  summary.targets.push_back({{"burn2.tilt.amplitude"}, false, {-0.002}, false, {0.3}, {}});
   EXPECT_EQ(failure_message(summary), "m: target 2 (burn2.tilt.amplitude) failed: no convergence in 1 secant updates");
 }
 

@@ -32,10 +32,9 @@ MissionSettings two_stage_mission() {
   coast.intervals = 10;
   mission.stages = {burn, coast};
   TargetSettings target;
-  target.vary_path = "burn1.tilt.amplitude";
-  target.vary = {0, StageField::tilt_amplitude};
-  target.first_guess = -0.001;
+  target.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, -0.001, 2e-6}};
   target.second_guess = -0.005;
+  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
   target.at_stage_index = 1;
   mission.targets = {target};
   return mission;
@@ -45,7 +44,7 @@ Summary ok_summary() {
   Summary summary;
   summary.mission = "unit-mission";
   summary.targets.push_back(
-      {"burn1.tilt.amplitude", -0.0080681, true, 1.5e-7, {{-0.001, 1.25}, {-0.005, 0.5}, {-0.0080681, 1.5e-7}}});
+      {{"burn1.tilt.amplitude"}, false, {-0.0080681}, true, {1.5e-7}, {{{-0.001}, {1.25}}, {{-0.005}, {0.5}}, {{-0.0080681}, {1.5e-7}}}});
   summary.stages.push_back({"burn1", {120.0, 2181.5, 0.75, 45250.0, 30500.0, 60000.0}});
   summary.stages.push_back({"coast1", {130.0, 2100.25, 0.5, 64000.0, 52000.0, 60000.0}});
   summary.final = summary.stages.back().end;
@@ -138,7 +137,7 @@ TEST(SummaryJson, FailedSummaryHasReasonStageTimeAndEveryIterateButNoFinal) {
   summary.reason = "ground impact";
   summary.failed_stage = "coast1";
   summary.failed_time_s = 212.5;
-  summary.targets.push_back({"burn1.tilt.amplitude", -0.02, false, std::nan(""), {{-0.001, 1.25}, {-0.02, std::nan("")}}});
+  summary.targets.push_back({{"burn1.tilt.amplitude"}, false, {-0.02}, false, {std::nan("")}, {{{-0.001}, {1.25}}, {{-0.02}, {std::nan("")}}}});
   const std::string json = summary_json(summary, two_stage_mission());
   const std::string expected = std::string(R"({
   "mission": "unit-mission",

@@ -29,11 +29,9 @@ MissionSettings mission_with_one_target() {
   mission.stages[0].id = "burn1";
   mission.stages[1].id = "coast1";
   TargetSettings target;
-  target.vary_path = "burn1.tilt.amplitude";
-  target.vary = {0, StageField::tilt_amplitude};
+  target.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, 0.0, 2e-6}};
   target.at_stage_index = 1;
-  target.goal = GoalKind::flight_path_angle;
-  target.goal_value = 0.0;
+  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
   mission.targets = {target};
   return mission;
 }
@@ -41,7 +39,7 @@ MissionSettings mission_with_one_target() {
 Summary ok_summary() {
   Summary summary;
   summary.mission = "unit-mission";
-  summary.targets.push_back({"burn1.tilt.amplitude", -0.0080681, true, 1.5e-7, {{-0.001, 1.25}, {-0.0080681, 1.5e-7}}});
+  summary.targets.push_back({{"burn1.tilt.amplitude"}, false, {-0.0080681}, true, {1.5e-7}, {{{-0.001}, {1.25}}, {{-0.0080681}, {1.5e-7}}}});
   summary.stages.push_back({"burn1", {120.0, 2181.5, 0.75, 45250.0, 30500.0, 61234.5}});
   summary.stages.push_back({"coast1", {130.0, 2100.25, 1.5e-7, 64000.0, 794000.0, 4535.9}});
   summary.final = summary.stages.back().end;
@@ -72,7 +70,7 @@ TEST(TextReport, FailedReportOpensWithTheFailureAndHasNoTable) {
   summary.reason = "ground impact";
   summary.failed_stage = "coast1";
   summary.failed_time_s = 212.5;
-  summary.targets.push_back({"burn1.tilt.amplitude", -0.02, false, std::nan(""), {{-0.001, 1.25}, {-0.02, std::nan("")}}});
+  summary.targets.push_back({{"burn1.tilt.amplitude"}, false, {-0.02}, false, {std::nan("")}, {{{-0.001}, {1.25}}, {{-0.02}, {std::nan("")}}}});
   const std::vector<std::string> lines = lines_of(text_report(summary, mission_with_one_target()));
   ASSERT_GE(lines.size(), 3u);
   EXPECT_EQ(lines.front(), "unit-mission: flight failed in stage coast1 at t = 212.5 s: ground impact");

@@ -1,6 +1,8 @@
 // trajectory.csv formatting. Reference values: the header is the contract's
-// (/work/shared/spec/interface.md, "Outputs of solve"); the rows are hand-built, with SI inputs
-// chosen exactly representable so that their km conversions have a known shortest form.
+// (/work/shared/spec/interface.md, "Outputs of solve": "the listed columns first, then any
+// extras"); the extras are the loss budget so far and the sensed acceleration. The rows are
+// hand-built, with SI inputs chosen exactly representable so that their km conversions have a
+// known shortest form.
 #include "output/trajectory_csv.h"
 
 #include <algorithm>
@@ -23,18 +25,29 @@ TrajectoryRow sample_row() {
   row.lift_n = -12.25;
   row.mach = 3.5;
   row.dynamic_pressure_pa = 45000.0;
+  row.ideal_delta_v_m_s = 2500.0;
+  row.gravity_loss_m_s = 250.0;
+  row.drag_loss_m_s = 62.5;
+  row.steering_loss_m_s = 0.5;
+  row.back_pressure_loss_m_s = 5.25;
+  row.acceleration_g = 2.75;
   return row;
 }
 
-TEST(TrajectoryCsv, HeaderIsTheContractsColumns) {
-  EXPECT_EQ(trajectory_csv_header(),
-            "stage,time_s,speed_km_s,flight_path_angle_rad,altitude_km,range_km,mass_kg,alpha_rad,thrust_n,drag_n,"
-            "lift_n,mach,dynamic_pressure_pa");
+TEST(TrajectoryCsv, HeaderIsTheContractsColumnsThenTheExtras) {
+  const std::string_view contract =
+      "stage,time_s,speed_km_s,flight_path_angle_rad,altitude_km,range_km,mass_kg,alpha_rad,thrust_n,drag_n,"
+      "lift_n,mach,dynamic_pressure_pa";
+  EXPECT_EQ(trajectory_csv_header().substr(0, contract.size()), contract);
+  EXPECT_EQ(trajectory_csv_header().substr(contract.size()),
+            ",ideal_delta_v_km_s,gravity_loss_km_s,drag_loss_km_s,steering_loss_km_s,back_pressure_loss_km_s,"
+            "acceleration_g");
 }
 
 TEST(TrajectoryCsv, RowHasStageIdAndKilometresAtTheBoundary) {
   EXPECT_EQ(format_trajectory_row(sample_row(), "coast1"),
-            "coast1,120.5,2.1815,0.75,12.345,0.25,110000.25,-0.0625,2958000,1234.5,-12.25,3.5,45000");
+            "coast1,120.5,2.1815,0.75,12.345,0.25,110000.25,-0.0625,2958000,1234.5,-12.25,3.5,45000,"
+            "2.5,0.25,0.0625,0.0005,0.00525,2.75");
 }
 
 TEST(TrajectoryCsv, UndefinedValuesAreEmptyFields) {
@@ -42,7 +55,8 @@ TEST(TrajectoryCsv, UndefinedValuesAreEmptyFields) {
   row.mach = std::nan("");  // rho = 0: no speed of sound
   row.dynamic_pressure_pa = INFINITY;
   EXPECT_EQ(format_trajectory_row(row, "burn1"),
-            "burn1,120.5,2.1815,0.75,12.345,0.25,110000.25,-0.0625,2958000,1234.5,-12.25,,");
+            "burn1,120.5,2.1815,0.75,12.345,0.25,110000.25,-0.0625,2958000,1234.5,-12.25,,,"
+            "2.5,0.25,0.0625,0.0005,0.00525,2.75");
 }
 
 TEST(TrajectoryCsv, NumbersReadBackToTheSameDouble) {

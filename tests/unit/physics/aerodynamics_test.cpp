@@ -108,13 +108,15 @@ TEST(PhysicsAerodynamics, LiftSlopeAndInducedDragJumpAt1Point5) {
 }
 
 TEST(PhysicsAerodynamics, NoneModelIsAllZero) {
+  ascent::EnvironmentSettings none, rally6;
+  none.aerodynamics = ascent::AerodynamicsModel::none;
   for (double m : {0.0, 0.9, 2.0}) {
-    const AeroCoefficients c = ascent::aero_coefficients(ascent::AerodynamicsModel::none, m);
+    const AeroCoefficients c = ascent::aero_coefficients(none, m);
     EXPECT_EQ(c.zero_lift_drag, 0.0);
     EXPECT_EQ(c.induced_drag, 0.0);
     EXPECT_EQ(c.lift_slope_per_rad, 0.0);
   }
-  const AeroCoefficients r = ascent::aero_coefficients(ascent::AerodynamicsModel::rally6, 0.5);
+  const AeroCoefficients r = ascent::aero_coefficients(rally6, 0.5);
   EXPECT_NEAR(r.zero_lift_drag, 0.25041322281286743, kAbs);
 }
 

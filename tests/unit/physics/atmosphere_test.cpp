@@ -193,11 +193,13 @@ TEST(PhysicsAtmosphere, VacuumAbove140Km) {
 }
 
 TEST(PhysicsAtmosphere, ModelSwitch) {
-  const AtmosphereSample vac = ascent::atmosphere(ascent::AtmosphereModel::vacuum, 0.0);
+  ascent::EnvironmentSettings vacuum, rally6;
+  vacuum.atmosphere = ascent::AtmosphereModel::vacuum;
+  const AtmosphereSample vac = ascent::atmosphere(vacuum, 0.0);
   EXPECT_EQ(vac.pressure_pa, 0.0);
   EXPECT_EQ(vac.density_kg_m3, 0.0);
   EXPECT_TRUE(std::isnan(vac.speed_of_sound_m_s));
-  const AtmosphereSample std6 = ascent::atmosphere(ascent::AtmosphereModel::rally6, 5000.0);
+  const AtmosphereSample std6 = ascent::atmosphere(rally6, 5000.0);
   EXPECT_EQ(std6.pressure_pa, rally6_atmosphere(5000.0).pressure_pa);
   EXPECT_EQ(std6.density_kg_m3, rally6_atmosphere(5000.0).density_kg_m3);
 }

@@ -1,0 +1,33 @@
+// What a flight of stages of motion returns, whichever integrator flew it.
+#pragma once
+
+#include <cstddef>
+
+#include "physics/state.h"
+#include "solve/summary.h"
+
+namespace ascent {
+
+// The integration's cost, summed over the stages flown.
+struct IntegrationCounts {
+  std::size_t rhs_evaluations = 0;  // calls of the equations of motion
+  std::size_t steps = 0;            // accepted steps (RK4: mesh steps and the pieces events cut them into)
+  std::size_t rejected_steps = 0;   // dopri5: steps whose error estimate was too large
+  std::size_t events = 0;           // state events landed on (layer edges, branch points, pitch-over)
+};
+
+struct FlightOutcome {
+  Termination termination = Termination::ok;
+  std::size_t stage_index = 0;  // where it ended: the last stage flown, or where it failed
+  double time_s = 0.0;          // from launch
+  State state;                  // at the end of the last stage flown, or the last good point
+  IntegrationCounts counts;
+};
+
+// An observer that sees nothing: trial flights use it, so they cost only the integration.
+struct NoFlightObserver {
+  template <class X>
+  void operator()(std::size_t /*stage_index*/, double /*stage_time_s*/, double /*time_s*/, const X& /*x*/) const {}
+};
+
+}  // namespace ascent

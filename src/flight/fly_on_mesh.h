@@ -1,0 +1,78 @@
+// Flying stages of motion on the report's fixed RK4 mesh, one mesh per stage (h = TBD / NI):
+// integrator rk4 without split_at_events, bit for bit the listing's arithmetic.
+#pragma once
+
+#include <cstddef>
+
+#include "flight/flight_outcome.h"
+#include "flight/flight_plan.h"
+#include "flight/pitch_over.h"
+#include "integrate/rk4.h"
+#include "physics/loss_budget.h"
+#include "physics/state.h"
+
+namespace ascent {
+
+// See fly_stages (flight/fly.h). A pitch-over happens at the first mesh point where it is due
+// (its time or altitude reached): on this mesh its time is rounded up to a mesh point, which is
+// what the report's fixed mesh can do; split_at_events or dopri5 place it exactly.
+template <class X, class Observer>
+FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t last, const X& start,
+                          Observer&& observe, X* end) {
+  FlightOutcome outcome;
+  X x = start;
+  std::size_t evaluations = 0;
+  for (std::size_t i = first; i <= last; ++i) {
+    const PlannedStage& stage = plan.stages[i];
+    const double h = stage.duration_s / stage.intervals;
+    outcome.stage_index = i;
+    outcome.time_s = stage.start_time_s;
+    observe(i, 0.0, stage.start_time_s, x);
+    if (pitch_over_if_due(plan.pitch_over, stage.start_time_s, x)) observe(i, 0.0, stage.start_time_s, x);
+
+    // Mass is a known function of time: if it runs out within the stage, say when.
+    const double end_mass_kg = stage.model.initial_mass_kg - stage.model.mass_flow_kg_s * stage.duration_s;
+    const double burnout_s = end_mass_kg > 0.0 ? stage.duration_s : stage.model.initial_mass_kg / stage.model.mass_flow_kg_s;
+
+    auto rhs = [&](double t, const X& s) {
+      ++evaluations;
+      return flight_derivative(stage.model, plan.environment, t, s);
+    };
+    for (int j = 0; j < stage.intervals; ++j) {
+      const double t = j * h;
+      const double t_next = j + 1 == stage.intervals ? stage.duration_s : (j + 1) * h;
+      outcome.counts.rhs_evaluations = evaluations;
+      if (t_next >= burnout_s && end_mass_kg <= 0.0) {
+        outcome.termination = Termination::mass_exhausted;
+        outcome.time_s = stage.start_time_s + burnout_s;
+        outcome.state = flight_state(x);
+        return outcome;
+      }
+      const X next = rk4_step(rhs, t, x, h);
+      outcome.counts.rhs_evaluations = evaluations;
+      if (!is_finite(flight_state(next))) {
+        outcome.termination = Termination::non_finite_state;
+        outcome.time_s = stage.start_time_s + t_next;
+        outcome.state = flight_state(x);
+        return outcome;
+      }
+      if (flight_state(next).altitude_m < 0.0) {
+        outcome.termination = Termination::ground_impact;
+        outcome.time_s = stage.start_time_s + t_next;
+        outcome.state = flight_state(next);
+        return outcome;
+      }
+      x = next;
+      ++outcome.counts.steps;
+      observe(i, t_next, stage.start_time_s + t_next, x);
+      if (pitch_over_if_due(plan.pitch_over, stage.start_time_s + t_next, x))
+        observe(i, t_next, stage.start_time_s + t_next, x);
+    }
+    outcome.time_s = stage.start_time_s + stage.duration_s;
+  }
+  outcome.state = flight_state(x);
+  if (end != nullptr) *end = x;
+  return outcome;
+}
+
+}  // namespace ascent

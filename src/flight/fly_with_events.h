@@ -1,0 +1,176 @@
+// Flying stages of motion with integrators that never step across a discontinuity of the
+// right-hand side: dopri5 (adaptive Dormand-Prince 5(4), integrate/dopri5.h) and rk4 with
+// split_at_events (the stage's RK4 mesh, steps ended on every discontinuity,
+// integrate/rk4_events.h).
+//
+// Per stage of motion: the known times (flight/discontinuities.h: tilt window edges, a
+// time-triggered pitch-over, the stage's end) split it into segments, each integrated from edge
+// to edge, so no step straddles them; inside a segment the state events (atmosphere layer edges,
+// Mach branch points) end steps exactly on their crossings, an altitude-triggered pitch-over
+// stops the integration for the kick, and ground impact stops the flight.
+//
+// dopri5 starts every stage with Hairer's starting-step estimate and carries the step size
+// across the segments and events inside it, but not from one stage to the next: a flight
+// re-started from the state stored at a stage's start (the solver's STORE) then integrates that
+// stage and every later one exactly as the flight from launch does, bit for bit. The error norm
+// (and so every step size) sees only the four components of the State, so a BudgetedState flight
+// takes the same steps and gives the same State as a bare one.
+//
+// Rows the observer sees: each stage's start, then with rk4 every mesh point, every known time
+// and every event landed on; with dopri5 every accepted step's end, or, with output_step, the
+// points k * output_step from launch inside the stage, from the dense output; then the stage's
+// end. A pitch-over is seen twice (before and after the kick) except on an output grid.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "flight/discontinuities.h"
+#include "flight/flight_outcome.h"
+#include "flight/flight_plan.h"
+#include "flight/pitch_over.h"
+#include "integrate/dopri5.h"
+#include "integrate/rk4_events.h"
+#include "physics/loss_budget.h"
+#include "physics/state.h"
+
+namespace ascent {
+
+// The error norm and the finiteness check of dopri5 see the flight state only (see above).
+template <>
+struct StateComponents<BudgetedState> {
+  static constexpr std::size_t size = StateComponents<State>::size;
+  static double get(const BudgetedState& x, std::size_t i) { return StateComponents<State>::get(x.state, i); }
+};
+
+inline Dopri5Settings dopri5_settings(const IntegratorSettings& integrator) {
+  Dopri5Settings s;
+  s.relative_tolerance = integrator.tolerance;
+  s.absolute_tolerance = integrator.tolerance;  // m, m/s, rad alike
+  return s;
+}
+
+// See fly_stages (flight/fly.h).
+template <class X, class Observer>
+FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::size_t last, const X& start,
+                              Observer&& observe, X* end) {
+  const bool adaptive = plan.integrator.method == IntegratorMethod::dopri5;
+  const bool on_grid = adaptive && plan.integrator.output_step_s.has_value();
+  Dopri5 dopri5(dopri5_settings(plan.integrator));
+  Rk4EventStepper rk4;
+  FlightOutcome outcome;
+  X x = start;
+  std::size_t evaluations = 0;
+  const auto count = [&] {
+    outcome.counts.rhs_evaluations = evaluations;
+    outcome.counts.steps = dopri5.stats().accepted_steps + rk4.stats().accepted_steps;
+    outcome.counts.rejected_steps = dopri5.stats().rejected_steps;
+    outcome.counts.events = dopri5.stats().events_located + rk4.stats().events_located;
+  };
+  const auto fail = [&](Termination termination, double time_s, const State& state) {
+    count();
+    outcome.termination = termination;
+    outcome.time_s = time_s;
+    outcome.state = state;
+    return outcome;
+  };
+
+  for (std::size_t i = first; i <= last; ++i) {
+    const PlannedStage& stage = plan.stages[i];
+    const double t0 = stage.start_time_s;
+    const double h = stage.duration_s / stage.intervals;
+    outcome.stage_index = i;
+    outcome.time_s = t0;
+    observe(i, 0.0, t0, x);
+    if (pitch_over_if_due(plan.pitch_over, t0, x)) observe(i, 0.0, t0, x);
+
+    // Mass runs out within the stage: fly to the last mesh point before it, as the RK4 mesh does.
+    const double end_mass_kg = stage.model.initial_mass_kg - stage.model.mass_flow_kg_s * stage.duration_s;
+    const bool exhausted = !(end_mass_kg > 0.0);
+    const double burnout_s = exhausted ? stage.model.initial_mass_kg / stage.model.mass_flow_kg_s : stage.duration_s;
+    double stop_s = stage.duration_s;
+    if (exhausted) {
+      int j = 0;
+      while (j + 1 < stage.intervals && (j + 1) * h < burnout_s) ++j;
+      stop_s = j * h;
+    }
+
+    const bool pending = pitch_over_pending(plan.pitch_over, flight_state(x));
+    const FlightEventList<X> list = flight_events<X>(plan, pending);
+    const std::vector<double> cuts = stage_breakpoints(plan, i, stop_s, pending);
+    const double pitch_cut = pending && plan.pitch_over->time_s ? *plan.pitch_over->time_s - t0 : -1.0;
+    auto rhs = [&](double t, const X& s) {
+      ++evaluations;
+      return flight_derivative(stage.model, plan.environment, t, s);
+    };
+    auto report = [&](double t, const X& s) {
+      if (t < stage.duration_s) observe(i, t, t0 + t, s);
+    };
+    auto on_step = [&](const Dopri5Step<X>& s) {
+      if (!on_grid) return report(s.t_end, s.x_end);
+      const double spacing = *plan.integrator.output_step_s;
+      for (double k = std::floor((t0 + s.t_begin) / spacing);; k += 1.0) {
+        const double t = k * spacing - t0;
+        if (t <= s.t_begin) continue;
+        if (t > s.t_end || t >= stage.duration_s) break;
+        observe(i, t, k * spacing, t == s.t_end ? s.x_end : s.dense(t));
+      }
+    };
+    const auto finite = [](const X& s) { return is_finite(flight_state(s)); };
+
+    double t = 0.0;
+    dopri5.settings().initial_step = 0.0;  // a fresh estimate at every stage's start (see above)
+    for (const double cut : cuts) {
+      while (t < cut) {
+        std::vector<EventHit> hits;
+        bool stopped = false;
+        if (adaptive) {
+          const Dopri5Result<X> r = dopri5.integrate(rhs, t, x, cut, on_step, list.events);
+          dopri5.settings().initial_step = r.next_step;
+          if (r.status == Dopri5Status::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, flight_state(r.x));
+          if (r.status == Dopri5Status::step_size_underflow || r.status == Dopri5Status::too_many_steps)
+            return fail(Termination::integration_failed, t0 + r.t, flight_state(r.x));
+          t = r.t;
+          x = r.x;
+          stopped = r.status == Dopri5Status::stopped_at_event;
+          hits = r.events;
+        } else {
+          // The next point of the stage's mesh j * h after t (one within 1e-9 h of t or of the
+          // cut counts as that point: no sliver steps), or the cut.
+          double j = std::floor(t / h) + 1.0;
+          if (j * h <= t + 1e-9 * h) j += 1.0;
+          double target = j < stage.intervals ? j * h : stage.duration_s;
+          if (target >= cut - 1e-9 * h) target = cut;
+          const Rk4EventResult<X> r = rk4.step(rhs, t, x, target, report, list.events, finite);
+          if (r.status == Rk4EventStatus::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, flight_state(r.x));
+          t = r.t;
+          x = r.x;
+          stopped = r.status == Rk4EventStatus::stopped_at_event;
+          hits = r.events;
+        }
+        if (!stopped) continue;
+        for (const EventHit& hit : hits)
+          if (hit.time == t && hit.index == list.ground_impact) return fail(Termination::ground_impact, t0 + t, flight_state(x));
+        for (const EventHit& hit : hits)
+          if (hit.time == t && hit.index == list.pitch_over && pitch_over_if_due(plan.pitch_over, t0 + t, x) && !on_grid)
+            observe(i, t, t0 + t, x);
+      }
+      if (cut == pitch_cut && pitch_over_pending(plan.pitch_over, flight_state(x))) {
+        pitch_over(x, *plan.pitch_over);
+        if (!on_grid) observe(i, t, t0 + t, x);
+      }
+      // Impact the event could not see: an altitude that went below 0 before it ever was above.
+      if (flight_state(x).altitude_m < 0.0) return fail(Termination::ground_impact, t0 + t, flight_state(x));
+    }
+    if (exhausted) return fail(Termination::mass_exhausted, t0 + burnout_s, flight_state(x));
+    observe(i, stage.duration_s, t0 + stage.duration_s, x);
+    outcome.time_s = t0 + stage.duration_s;
+  }
+  count();
+  outcome.state = flight_state(x);
+  if (end != nullptr) *end = x;
+  return outcome;
+}
+
+}  // namespace ascent

@@ -1,0 +1,74 @@
+#include "sweep/case_runner.h"
+
+#include <stdexcept>
+
+#include "output/failure_message.h"
+#include "sweep/settings_path.h"
+#include "vehicle/derive_stages.h"
+
+namespace ascent::sweep {
+
+CaseRunner::CaseRunner(const MissionSettings& base, const SweepPlan& plan, const std::atomic<bool>& stop)
+    : base_(base), plan_(plan), mission_(base) {
+  observers_.on_trial = [&stop](const TrialEvent&) {
+    if (stop.load(std::memory_order_relaxed)) throw CaseAbandoned();
+  };
+  // A row needs the final state only: no trajectory rows, budget or events (the same states).
+  observers_.final_flight_details = false;
+}
+
+const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
+  plan_.case_values(case_number, values_);
+  mission_ = base_;  // assignment into the scratch copy reuses its storage
+  outcome_.ok = false;
+  outcome_.reason.clear();
+  outcome_.target_values.clear();
+
+  // The vehicle's values first: deriving the stages of motion again rewrites their masses,
+  // flows and thrusts, which a stage value of this case must then override.
+  bool vehicle_changed = false;
+  for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
+    if (!changes_vehicle(plan_.columns[j].path)) continue;
+    write_value(mission_, plan_.columns[j].path, values_[j]);
+    vehicle_changed = true;
+  }
+  if (vehicle_changed) {
+    try {
+      derive_stages(mission_);
+    } catch (const std::invalid_argument& problem) {
+      outcome_.reason = std::string("the vehicle cannot fly: ") + problem.what();
+      return outcome_;
+    }
+  }
+  for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
+    if (!changes_vehicle(plan_.columns[j].path)) write_value(mission_, plan_.columns[j].path, values_[j]);
+  }
+  outcome_.reason = settings_out_of_range(mission_);
+  if (!outcome_.reason.empty()) return outcome_;
+
+  try {
+    const Summary summary = solve_mission(mission_, observers_);
+    if (!summary.ok()) {
+      outcome_.reason = failure_description(summary);
+      return outcome_;
+    }
+    for (const TargetResult& target : summary.targets) {
+      for (double value : target.values) outcome_.target_values.push_back(value);
+    }
+    outcome_.final = *summary.final;
+    outcome_.ok = true;
+  } catch (const CaseAbandoned&) {
+    throw;
+  } catch (const std::exception& error) {
+    // A crash of one case is that case's failure; the sweep goes on.
+    outcome_.reason = std::string("the solve stopped with an error: ") + error.what();
+  }
+  return outcome_;
+}
+
+void CaseRunner::append_row(std::uint64_t case_number, std::string& row) {
+  solve(case_number);
+  append_sweep_row(row, case_number, values_, target_value_columns(base_), outcome_);
+}
+
+}  // namespace ascent::sweep

@@ -1,0 +1,80 @@
+#include "sweep/sweep_csv.h"
+
+#include <cmath>
+#include <iterator>
+
+#include <fmt/format.h>
+
+namespace ascent::sweep {
+namespace {
+
+void append_number(std::string& out, double number) {
+  out.push_back(',');
+  if (std::isfinite(number)) fmt::format_to(std::back_inserter(out), "{}", number);
+}
+
+}  // namespace
+
+void append_csv_field(std::string& out, std::string_view field) {
+  if (field.find_first_of(",\"\r\n") == std::string_view::npos) {
+    out.append(field);
+    return;
+  }
+  out.push_back('"');
+  for (char c : field) {
+    if (c == '"') out.push_back('"');
+    out.push_back(c);
+  }
+  out.push_back('"');
+}
+
+std::size_t target_value_columns(const MissionSettings& mission) {
+  std::size_t columns = 0;
+  for (const TargetSettings& t : mission.targets) columns += t.vary.size();
+  return columns;
+}
+
+std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& plan) {
+  std::string header = "case";
+  for (const VarySpec& column : plan.columns) {
+    header.push_back(',');
+    append_csv_field(header, column.path.text);
+  }
+  header += ",status,reason";
+  for (std::size_t k = 0; k < mission.targets.size(); ++k) {
+    const TargetSettings& t = mission.targets[k];
+    if (t.method == TargetMethod::secant) {
+      header += fmt::format(",target{}_value", k + 1);
+    } else {
+      for (std::size_t j = 0; j < t.vary.size(); ++j) header += fmt::format(",target{}_value_{}", k + 1, j + 1);
+    }
+  }
+  header += ",final_time_s,final_speed_km_s,final_flight_path_angle_rad,final_altitude_km,final_range_km";
+  header += ",final_mass_kg\n";  // the extras
+  return header;
+}
+
+void append_sweep_row(std::string& out, std::uint64_t case_number, const std::vector<double>& values,
+                      std::size_t target_count, const CaseOutcome& outcome) {
+  fmt::format_to(std::back_inserter(out), "{}", case_number);
+  for (double value : values) append_number(out, value);
+  out += outcome.ok ? ",ok," : ",failed,";
+  append_csv_field(out, outcome.reason);
+  if (outcome.ok) {
+    for (double value : outcome.target_values) append_number(out, value);
+    const StateRecord& s = outcome.final;
+    // km and km/s at this boundary, divided as summary.json and trajectory.csv divide.
+    append_number(out, s.time_s);
+    append_number(out, s.speed_m_s / 1000.0);
+    append_number(out, s.flight_path_angle_rad);
+    append_number(out, s.altitude_m / 1000.0);
+    append_number(out, s.range_m / 1000.0);
+    append_number(out, s.mass_kg);
+  } else {
+    // Every value column empty: the targets', the five final ones and the extra.
+    out.append(target_count + 6, ',');
+  }
+  out.push_back('\n');
+}
+
+}  // namespace ascent::sweep

@@ -1,0 +1,44 @@
+// The rows of `ascent sweep`, as the contract fixes them: `case`, one column per --vary path (SI),
+// `status`, `reason`, `target1_value`, ..., then final_time_s, final_speed_km_s,
+// final_flight_path_angle_rad, final_altitude_km, final_range_km, then the extras (final_mass_kg).
+// RFC 4180 quoting (a field with a comma, a quote or a line break is quoted, quotes doubled),
+// numbers shortest round-trip via fmt `{}` (C locale), non-finite numbers as empty fields, LF line
+// ends like every CSV ascent writes. A failed row leaves its value columns empty.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "settings/mission_settings.h"
+#include "solve/summary.h"
+#include "sweep/sweep_plan.h"
+
+namespace ascent::sweep {
+
+// What one case gave: its target values and final state, or why it failed.
+struct CaseOutcome {
+  bool ok = false;
+  std::string reason;                 // empty when ok
+  std::vector<double> target_values;  // one per mission target, SI, when ok
+  StateRecord final;                  // when ok
+};
+
+// The target value columns: one per target, or one per path of a target that varies a list
+// (target1_value_1, target1_value_2, ...).
+std::size_t target_value_columns(const MissionSettings& mission);
+
+// The header line with its newline.
+std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& plan);
+
+// Appends case `case_number`'s line, newline included, to `out`: its --vary `values`, then the
+// outcome (`target_count` target columns, empty when it failed).
+void append_sweep_row(std::string& out, std::uint64_t case_number, const std::vector<double>& values,
+                      std::size_t target_count, const CaseOutcome& outcome);
+
+// `field` as RFC 4180 writes it: as it is, or quoted with its quotes doubled.
+void append_csv_field(std::string& out, std::string_view field);
+
+}  // namespace ascent::sweep

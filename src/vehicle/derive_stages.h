@@ -1,0 +1,61 @@
+// The vehicle form of a mission turned into the stages of motion the flight uses. The report
+// derives its program inputs from Table 6 by SMZ = M0, SMD = T_vac / I_sp, TH = T_vac, VSLR = x and
+// TBD * SMD = M_p (Appendix D's example); here the same relations are applied exactly (the report
+// rounded SMD to 2200 and 700 lb/s), in SI: mdot = T_vac / (g0 I_sp), g0 = 9.80665 m/s^2, which is
+// SMD = T_vac / I_sp when T_vac is in lbf and mdot in lb/s (1 lbf = g0 * 1 lb exactly).
+//
+// Mass bookkeeping: the vehicle is the payload, every vehicle stage still attached (its stage
+// mass less the propellant burnt) and their jettison masses. A spent stage stays attached until
+// the next burn's ignition drops every stage below the one that burns (the report keeps the first
+// stage through the first coast: 136000 lb), or until a stage of motion drops it explicitly.
+// Pure functions, no I/O; the loader calls them when binding, a sweep or the capability search
+// calls derive_stages(MissionSettings&) again after changing the vehicle.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "settings/mission_settings.h"
+
+namespace ascent {
+
+// g0, the gravity that turns a specific impulse in seconds into an exhaust speed.
+constexpr double kIspReferenceGravity_m_s2 = 9.80665;
+
+// A vehicle stage's propellant flow: as given, or T_vac / (g0 I_sp).
+double vehicle_mass_flow_kg_s(const VehicleStageSettings& stage);
+
+// Table 6's M0 of vehicle stage k: its stage mass and jettison mass, and everything above it,
+// the payload on top.
+double vehicle_ignition_mass_kg(const VehicleSettings& vehicle, std::size_t k);
+
+// Why the stages of motion cannot be derived: at the stage of motion `motion_index` (key
+// `key` of it), or, when `vehicle_index` is set, at that vehicle stage.
+struct VehicleProblem {
+  std::size_t motion_index = 0;
+  std::optional<std::size_t> vehicle_index;
+  std::string key;
+  std::string found;
+  std::string expected;
+};
+
+struct DerivedVehicle {
+  std::vector<StageSettings> stages;               // the stages of motion, derived fields filled in
+  std::vector<std::vector<std::size_t>> dropped;   // per stage of motion: vehicle stages dropped at its start
+  std::optional<VehicleProblem> problem;           // set: `stages` is incomplete and must not be flown
+};
+
+// `motion_stages` gives each stage of motion's id, intervals and tilt (kept as they are); the
+// rest (duration, initial mass, mass flow, thrust, thrust ratio, diameter) comes from the vehicle
+// and its plan. A coast's thrust ratio is that of the stage last burnt; a stage of motion's
+// diameter is that of the lowest stage attached (the top stage's once all are gone).
+DerivedVehicle derive_vehicle(const VehicleSettings& vehicle, const std::vector<StageSettings>& motion_stages);
+
+// mission.stages re-derived from mission.vehicle, if it has one. Throws std::invalid_argument
+// with the problem when they cannot be (the loader rejects such missions, so only a change made
+// after loading can cause it).
+void derive_stages(MissionSettings& mission);
+
+}  // namespace ascent

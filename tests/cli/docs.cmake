@@ -1,0 +1,26 @@
+# The README stays true to the program (scripts/docs/, tests/docs/):
+#
+# docs.mission_format       README's mission-format section == what schemas/mission.schema.json renders to;
+#                           on failure it prints the diff and the command that regenerates the section.
+# docs.mission_format_tool  the generator itself: every schema key gets a row, --check catches a change.
+# docs.readme_outputs       the outputs the README quotes (solve Problem 1, fig7.py, check) == real runs.
+# docs.readme               first screen, sections, links and images, the example mission solves and checks.
+# docs.images               scripts/docs/make_images.sh draws every image the README embeds, each small.
+#
+# All run under Debian's /usr/bin/python3; those needing matplotlib skip (77) without it.
+add_test(NAME docs.mission_format
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs/mission_format.py --check
+          --readme ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME docs.mission_format_tool
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/test_mission_format.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.readme_outputs
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs/readme_outputs.py $<TARGET_FILE:ascent> --check
+          --readme ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME docs.readme
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_readme.py
+          --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
+add_test(NAME docs.images
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/run_make_images.sh
+          $<TARGET_FILE:ascent> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs/images)
+set_tests_properties(docs.mission_format docs.mission_format_tool docs.readme_outputs docs.readme
+  docs.images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS docs)
