@@ -11,10 +11,10 @@ description: >-
   (136000 lb), as the report has it. Against the raw-form run (missions/rally6/problem-1.yaml)
   two things differ. The report rounded SMD to 2200 and 700 lb/s (exactly 2199.80 and 699.968
   lb/s), so its burns last 120 s and 150 s where Table 6 gives 120.0108 s and 150.0068 s: the
-  same propellant burnt 0.009 % longer at the same thrust; alone, that moves the tilt amplitude
-  by +1.2e-4 relative and the final speed by +0.56 m/s. And the report flew a 3 m diameter where
-  Table 6 says 10 ft (3.048 m, 3.2 % more drag area): alone, -4.9e-3 on the amplitude and
-  -3.3 m/s. Together: amplitude -8.02779e-3 rad/s against -8.06809e-3, final speed 8.42087
+  same propellant burnt 0.009 % longer at the same thrust; alone, that shrinks the magnitude of
+  the tilt amplitude by 1.2e-4 relative and moves the final speed by +0.56 m/s. And the report flew a 3 m diameter where
+  Table 6 says 10 ft (3.048 m, 3.2 % more drag area): alone, it shrinks the amplitude's
+  magnitude by 4.9e-3 and moves the speed by -3.3 m/s. Together: amplitude -8.02779e-3 rad/s against -8.06809e-3, final speed 8.42087
   against 8.42362 km/s, altitude 89.541 against 89.522 km, range 793.41 against 794.01 km, at
   290.018 s instead of 290 s (tests/regression/test_table6_vehicle.cpp holds these). The expected
   values are this program's, a regression guard (1e-6 relative); the masses are Table 6's.

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "output/si_units.h"
+#include "settings/si_units.h"
 
 namespace ascent {
 namespace {
@@ -155,7 +155,8 @@ ExpectationResult check_expectations(const ExpectSettings& expect, const Summary
       const bool known = i < mission.targets.size() && j < mission.targets[i].vary.size();
       const std::string unit = known ? si_unit(mission.targets[i].vary[j].parameter.field) : "";
       const bool present = i < summary.targets.size() && j < summary.targets[i].values.size();
-      const std::optional<double> got = present ? std::optional<double>(summary.targets[i].values[j]) : std::nullopt;
+      std::optional<double> got;
+      if (present) got = summary.targets[i].values[j];
       const bool list = known && mission.targets[i].method == TargetMethod::newton;
       result.checks.push_back(
           compare(list ? fmt::format("targets.{}.{}", i + 1, j + 1) : fmt::format("targets.{}", i + 1), unit, got, values[j]));
@@ -163,8 +164,8 @@ ExpectationResult check_expectations(const ExpectSettings& expect, const Summary
   }
   if (expect.injection) compare_injection(result.checks, *expect.injection, summary);
   if (expect.capability) {
-    const std::optional<double> got =
-        summary.capability ? std::optional<double>(summary.capability->payload_kg) : std::nullopt;
+    std::optional<double> got;
+    if (summary.capability) got = summary.capability->payload_kg;
     result.checks.push_back(compare("capability", "kg", got, *expect.capability));
   }
   if (expect.final) compare_state(result.checks, "final.", *expect.final, summary.final ? &*summary.final : nullptr);

@@ -4,7 +4,7 @@
 
 #include "output/failure_message.h"
 #include "output/injection_output.h"
-#include "output/si_units.h"
+#include "settings/si_units.h"
 #include "output/text_table.h"
 #include "output/vehicle_report.h"
 
@@ -32,8 +32,9 @@ void append_target(std::string& out, std::size_t index, const TargetResult& resu
   if (target && target->at_stage_index < mission.stages.size()) {
     std::string goals;
     for (std::size_t i = 0; i < target->goals.size(); ++i) {
-      goals += fmt::format("{}{} = {}", i ? ", " : "", goal_name(target->goals[i].kind),
-                           with_unit(target->goals[i].value, residual_unit(i)));
+      // In the burnout table's units (185.2 km, not 185200 m); the residuals below stay SI.
+      const ReportValue goal = in_report_units(target->goals[i].kind, target->goals[i].value);
+      goals += fmt::format("{}{} = {}", i ? ", " : "", goal_name(target->goals[i].kind), with_unit(goal.value, goal.unit));
     }
     out += fmt::format(" for {} at the end of {}", goals, mission.stages[target->at_stage_index].id);
   }

@@ -5,7 +5,7 @@
 // Evaluation at Mach M:
 //  * inside the table: each coefficient linear in M between neighbouring rows; a row's own values
 //    come back exactly at its Mach number. Continuous, with a slope jump (kink) at interior rows:
-//    no event needed; mach_breakpoints() lists them for a caller that wants events anyway;
+//    mach_breakpoints() lists them, and the flight makes each one an event;
 //  * outside: clamped to the first row below the first Mach number and to the last row above the
 //    last (constant extrapolation: bounded, and what a table that ends at, say, Mach 10 means for
 //    a faster vehicle is the designer's last known value, not a straight-line trend);

@@ -7,15 +7,14 @@
 //    which is exact for an exponential (isothermal) layer and keeps p, rho > 0 (linear
 //    interpolation of p itself over-estimates between rows by up to ~(dh/H)^2/8 and can be far off
 //    over sparse rows). At a row the row's own values come back exactly. The result is continuous;
-//    its slope jumps at every interior row (a kink, not a jump: an adaptive integrator needs no
-//    event there);
+//    its slope jumps at every interior row (a kink), which would cost an integrator its order
+//    inside a step, so atmosphere_edges_m() makes every row an event;
 //  * below the first row: the first row's values (clamped, not extrapolated: a table that starts
 //    above the launch site gives the launch site the lowest tabulated air rather than an
 //    unbounded extrapolation);
 //  * above the last row: vacuum (p = rho = 0, c and T NaN), the convention rally6 uses above
 //    140 km. The last row itself is inside. So the model JUMPS at top_altitude_m() unless the last
-//    row is already ~vacuum: a flight integrated with dopri5 should place an event at
-//    `altitude - top_altitude_m()` there.
+//    row is already ~vacuum; the last row is one of atmosphere_edges_m()'s events.
 // c = sqrt(1.4 p / rho) and T = p / (rho R_air) from the interpolated p and rho.
 #pragma once
 

@@ -28,16 +28,19 @@ class CapabilitySearch {
   Summary run() {
     Flown lower = fly(settings_.lower_payload_kg);
     if (!lower.trial.reached) {
-      return failed(std::move(lower), fmt::format("the bracket's lower payload {:.6g} kg does not reach the goal: {}",
-                                                  settings_.lower_payload_kg, lower.trial.reason));
+      // The reason is read before `lower` is moved into failed(): argument order is unspecified.
+      std::string reason = fmt::format("the bracket's lower payload {:.6g} kg does not reach the goal: {}",
+                                       settings_.lower_payload_kg, lower.trial.reason);
+      return failed(std::move(lower), std::move(reason));
     }
     Flown upper = fly(settings_.upper_payload_kg);
     if (upper.trial.reached) {
-      return failed(std::move(upper),
-                    fmt::format("the bracket's upper payload {:.6g} kg still reaches the goal ({} {} above the "
-                                "minimum): the capability lies above the bracket; raise its upper payload",
-                                settings_.upper_payload_kg, capability_condition_words(settings_.condition),
-                                condition_amount(settings_.condition, *upper.trial.margin)));
+      std::string reason =
+          fmt::format("the bracket's upper payload {:.6g} kg still reaches the goal ({} {} above the "
+                      "minimum): the capability lies above the bracket; raise its upper payload",
+                      settings_.upper_payload_kg, capability_condition_words(settings_.condition),
+                      condition_amount(settings_.condition, *upper.trial.margin));
+      return failed(std::move(upper), std::move(reason));
     }
     double reaches = settings_.lower_payload_kg;
     double misses = settings_.upper_payload_kg;

@@ -5,17 +5,17 @@
 #include <fmt/format.h>
 
 #include "analysis/angle_of_attack_watch.h"
+#include "analysis/injection.h"
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
 #include "physics/forces.h"
 #include "physics/loss_budget.h"
 #include "physics/state.h"
+#include "settings/si_units.h"
+#include "solve/newton.h"
 #include "solve/payload_capability.h"
 #include "solve/secant.h"
 #include "solve/stage_parameter.h"
-#include "solve/newton.h"
-#include "analysis/injection.h"
-#include "output/si_units.h"
 
 namespace ascent {
 namespace {
@@ -28,16 +28,6 @@ double goal_quantity(GoalKind goal, const State& state) {
     case GoalKind::range: return state.range_m;
   }
   return std::nan("");
-}
-
-const char* goal_unit(GoalKind goal) {
-  switch (goal) {
-    case GoalKind::flight_path_angle: return "rad";
-    case GoalKind::altitude:
-    case GoalKind::range: return "m";
-    case GoalKind::speed: return "m/s";
-  }
-  return "";
 }
 
 const char* failure_words(Termination termination) {
@@ -209,20 +199,20 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
       summary.termination = Termination::equal_residuals;
       summary.reason = fmt::format("the last two trials gave the same residual {} {}: the secant step is "
                                              "undefined (the goal does not depend on the value here)",
-                                             residual, goal_unit(goal.kind));
+                                             residual, si_unit(goal.kind));
       return false;
     case SecantStatus::max_iterations:
       summary.termination = Termination::max_iterations;
       summary.reason = fmt::format("no convergence in {} secant updates (last value {}, residual {} {})",
                                              target.max_iterations, value, residual,
-                                             goal_unit(goal.kind));
+                                             si_unit(goal.kind));
       return false;
     case SecantStatus::runaway_step:
       summary.termination = Termination::runaway_step;
       summary.reason = fmt::format(
           "the secant step ran away: from {} the next iterate would be {}, farther than {} (100 times the guesses' "
           "scale), so the goal hardly depends on the value there; iterates (value: residual {}): {}",
-          value, solved.runaway_next, secant_step_bound(secant), goal_unit(goal.kind),
+          value, solved.runaway_next, secant_step_bound(secant), si_unit(goal.kind),
           iterates_text(solved.iterations));
       return false;
   }
@@ -231,8 +221,8 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
     summary.termination = Termination::goal_missed;
     summary.reason = fmt::format("the secant step converged at {} but the goal misses by {} {} "
                                            "(goal_tolerance {} {})",
-                                           value, residual, goal_unit(goal.kind),
-                                           goal.tolerance, goal_unit(goal.kind));
+                                           value, residual, si_unit(goal.kind),
+                                           goal.tolerance, si_unit(goal.kind));
     return false;
   }
   result.converged = true;

@@ -19,7 +19,10 @@ set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300 LABELS bench)
 
 # The throughput goal, in instructions (callgrind counts repeat exactly): a sweep case costs at
 # most 1/0.8 of what its right-hand-side evaluations alone cost (steps x 4 x RHS).
-add_test(NAME bench.rhs_bound_instructions
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/bench/throughput.sh --build ${PROJECT_BINARY_DIR}
-                 --instructions-only --check 0.8)
-set_tests_properties(bench.rhs_bound_instructions PROPERTIES TIMEOUT 300 LABELS bench)
+# Not in a sanitizer build: there the counts are the sanitizers' instrumentation, not ascent's.
+if(NOT (ASCENT_SANITIZE OR ASCENT_FUZZ))
+  add_test(NAME bench.rhs_bound_instructions
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/bench/throughput.sh --build ${PROJECT_BINARY_DIR}
+                   --instructions-only --check 0.8)
+  set_tests_properties(bench.rhs_bound_instructions PROPERTIES TIMEOUT 300 LABELS bench)
+endif()

@@ -60,6 +60,8 @@ case $row in
     expect check tests/fixtures/bad/unknown-key.yaml ;;
   ground_impact)
     expect solve "$P1" --set 'coast1.duration=2000 s' --set coast1.intervals=400 ;;
+  no_lift_off)
+    expect solve "$P1" --set targets.1.vary=burn1.vacuum_thrust --set 'targets.1.guesses=[665000 lbf, 300000 lbf]' ;;
   non_finite_state)
     expect solve "$P1" --set 'burn1.diameter=1e200 m' ;;
   parameter_out_of_range)

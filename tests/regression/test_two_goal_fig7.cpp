@@ -3,7 +3,8 @@
 // the reference page's Appendix D corrected) to psi = 0 and 185.2 km at 290 s.
 // - Convergence: Newton's method with a forward-difference Jacobian converges quadratically near
 //   the root; measured, the scaled residual falls 3e4 -> 3.5e3 -> 0.23 -> 2e-7 -> 5e-9 in four
-//   updates. Asserted: converged within 6 updates, each of the last two at least 100 times smaller.
+//   updates. Asserted: converged within 6 updates, and the update before the last at least 100
+//   times smaller than the one before it (the last one sits at the rounding floor: 2e-7 -> 5e-9).
 // - An independent check: Problem 2's one-variable secant (burn2's amplitude for psi = 0), with
 //   burn1's amplitude fixed at Newton's value, must land on the same point, 185.2 km at 290 s, to
 //   the goal tolerances (1 m, 1e-6 rad) and the secant's own step (2e-6 rad/s moves the altitude

@@ -9,7 +9,11 @@
 // - The report's example (reference page): L0 = 28.5 deg, v' = 7.833 km/s, y1 = 64 km, due east:
 //   v = 8.24584 km/s, i = 28.5 deg; over the launch azimuths, the perigee falls below 100 nmi for
 //   187.06 < a0 < 352.95 deg and below the surface for 194.91 < a0 < 345.10 deg, found here from
-//   launch_site_injections' rows on a 0.01 deg grid (so 0.01 deg is the tolerance).
+//   launch_site_injections' rows on a 0.01 deg grid. The bands are symmetric about 270 deg (the
+//   speed depends on sin a0 only), and bisection of the same formulas puts the edges at 187.05997
+//   / 352.94010 and 194.90911 / 345.09089 deg: the reference page's lower edges are the first rows
+//   inside each band, its upper edges the first rows past it (352.95, 345.10). So the rows inside
+//   run 187.06-352.94 and 194.91-345.09, asserted to half a grid step.
 // Tolerances: 1e-9 relative for closed forms (a few roundings), 1e-12 rad for angles.
 #include "analysis/injection.h"
 
@@ -141,10 +145,12 @@ TEST(Injection, LaunchSiteRowsGiveTheReportsAzimuthBands) {
       sub_last = a0;
     }
   }
-  EXPECT_NEAR(low_first, 187.06, 0.01);
-  EXPECT_NEAR(low_last, 352.95, 0.01);
-  EXPECT_NEAR(sub_first, 194.91, 0.01);
-  EXPECT_NEAR(sub_last, 345.10, 0.01);
+  EXPECT_NEAR(low_first, 187.06, 0.005);
+  EXPECT_NEAR(low_last, 352.95 - 0.01, 0.005);  // the reference's 352.95 is the first row past the band
+  EXPECT_NEAR(sub_first, 194.91, 0.005);
+  EXPECT_NEAR(sub_last, 345.10 - 0.01, 0.005);  // likewise 345.10
+  EXPECT_NEAR(low_first + low_last, 540.0, 0.005);  // symmetric about 270 deg
+  EXPECT_NEAR(sub_first + sub_last, 540.0, 0.005);
 }
 
 TEST(Injection, NoneWithoutALaunchSiteOrAFinalFlight) {

@@ -124,7 +124,9 @@ TEST_P(EveryEventMethod, RowsStartEachStageAndEndOnItsDuration) {
     const Row& r = rows[k];
     if (k == 0 || r.stage != stage) {
       EXPECT_EQ(r.stage_time, 0.0) << k;  // a stage's first row is its start
-      if (k > 0) EXPECT_EQ(rows[k - 1].stage_time, m.stages[stage].duration_s) << k;  // the one before, its end
+      if (k > 0) {
+        EXPECT_EQ(rows[k - 1].stage_time, m.stages[stage].duration_s) << k;  // the one before, its end
+      }
       stage = r.stage;
     } else {
       EXPECT_GT(r.time, previous) << k;  // strictly increasing inside a stage
@@ -164,7 +166,9 @@ TEST(FlightWithEvents, OutputStepPutsRowsOnTheGrid) {
   fly_stages(make_flight_plan(m, m.stages), 0, 3, launch_state(), Recorder<State>{&rows});
   for (const Row& r : rows) {
     const bool boundary = r.stage_time == 0.0 || r.stage_time == m.stages[r.stage].duration_s;
-    if (!boundary) EXPECT_EQ(std::fmod(r.time, 2.5), 0.0) << r.time;
+    if (!boundary) {
+      EXPECT_EQ(std::fmod(r.time, 2.5), 0.0) << r.time;
+    }
   }
   // 290 s at 2.5 s: 116 grid points, less those on the stage boundaries 120, 130 and 280 s (and
   // 290), plus each stage's start and end.

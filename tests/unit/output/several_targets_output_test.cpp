@@ -80,7 +80,7 @@ TEST(SeveralTargetsOutput, SummaryJsonHasListsInTheOrderOfVary) {
 TEST(SeveralTargetsOutput, TextReportHasAColumnPerValueAndGoal) {
   const std::string text = text_report(two_goal_summary(), two_goal_mission());
   for (const char* line :
-       {"target 1: vary [burn1.tilt.amplitude, burn2.duration] for flight_path_angle = 0 rad, altitude = 185200 m at the "
+       {"target 1: vary [burn1.tilt.amplitude, burn2.duration] for flight_path_angle = 0 rad, altitude = 185.2 km at the "
         "end of burn2\n",
         "  trial  burn1.tilt.amplitude (rad/s)  burn2.duration (s)  flight_path_angle residual (rad)  altitude residual (m)\n",
         "      1                        -0.006                 150                              0.25                  -3000\n",

@@ -9,6 +9,11 @@
 // derives again flies what the command line flies); each failure mode ends with
 // capability_not_bracketed and says which end broke. The capability itself (about 4581 kg) is
 // the mission's expect block's business; here only a 10 kg window around it guards the wiring.
+//
+// BracketReasonReadAfterTheMove (fixed): failed(std::move(lower), format(..., lower.trial.reason))
+// read the reason after the move under clang, whose argument order differs from g++'s, so the
+// message ended in "does not reach the goal: " with nothing after it. The two failure tests
+// below assert the whole reason; CI's sanitizer build compiles them with clang.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "output/si_units.h"
+#include "settings/si_units.h"
 
 namespace ascent {
 
@@ -25,6 +25,16 @@ const char* si_unit(GoalKind goal) {
     case GoalKind::speed: return "m/s";
   }
   return "";
+}
+
+ReportValue in_report_units(GoalKind goal, double si_value) {
+  switch (goal) {
+    case GoalKind::flight_path_angle: return {si_value, "rad"};
+    case GoalKind::altitude:
+    case GoalKind::range: return {si_value / 1000.0, "km"};
+    case GoalKind::speed: return {si_value / 1000.0, "km/s"};
+  }
+  return {si_value, ""};
 }
 
 const char* goal_name(GoalKind goal) {
