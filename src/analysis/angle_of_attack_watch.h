@@ -28,8 +28,9 @@ class AngleOfAttackWatch {
   // aerodynamics: none, where no fit is used).
   void observe(const std::string& stage, double time_s, double alpha_rad, double dynamic_pressure_pa, bool aerodynamic);
 
-  // One warning per episode: consecutive mesh points of one stage beyond the limit with q at or
-  // above the threshold; it holds the first point's time and the point of largest |alpha|.
+  // One warning per episode: consecutive points observed in one stage (mesh points, or dopri5's
+  // accepted steps and event points) beyond the limit with q at or above the threshold; it holds
+  // the first point's time and the point of largest |alpha|.
   const std::vector<AngleOfAttackWarning>& warnings() const { return warnings_; }
 
  private:
@@ -38,7 +39,7 @@ class AngleOfAttackWatch {
 };
 
 // "angle of attack -12.3 deg at t = 45 s in stage burn1 (q = 8.1 kPa; |alpha| above 10 deg from
-// t = 40 s to 50 s): outside the 10 deg where the aerodynamic fits of Eq. (7)-(8) hold".
+// t = 40 s to 50 s): outside the range where the aerodynamic fits of Eq. (7)-(8) hold".
 std::string describe(const AngleOfAttackWarning& warning);
 
 }  // namespace ascent

@@ -20,7 +20,9 @@ void show_progress(const std::string& label) { fmt::print(stderr, "  {}\n", labe
 CLI::App* add_study_command(CLI::App& app, StudyOptions& options) {
   CLI::App* command = app.add_subcommand(
       "study", "Compare the integrators on missions with targets: convergence and work-precision tables (markdown)");
-  command->add_option("MISSION", options.missions, "Missions with a target (default: the report's Run 1 and Run 2)");
+  command->add_option("MISSION", options.missions,
+                      "Missions with a target (default: the report's Run 1 and Run 2, "
+                      "missions/rally6/problem-1.yaml and problem-2.yaml, from the source folder)");
   command->add_option("--repeats", options.repeats, "Time each flight this many times, keeping the best; 0: no times")
       ->check(CLI::Range(0, 1000));
   return command;

@@ -39,12 +39,16 @@ std::string table_path(const BlockReader& r, const std::string& mission_file) {
 template <class Table, class Parse>
 std::shared_ptr<const Table> read_table(const BlockReader& r, const std::string& path, const Parse& parse,
                                         std::string_view columns) {
+  // A directory opens as a stream on Linux and reads as empty: say what it is instead.
+  std::error_code error;
+  const bool directory = std::filesystem::is_directory(path, error);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
-  if (in) text << in.rdbuf();
-  if (!in || in.bad()) {
+  if (in && !directory) text << in.rdbuf();
+  if (directory || !in || in.bad()) {
     fail_semantic(r.place_of("file"), r.path_of("file"),
-                  r.member("file")->written + " (" + quote_for_message(path) + " cannot be read)",
+                  r.member("file")->written + " (" + quote_for_message(path) +
+                      (directory ? " is a directory)" : " cannot be read)"),
                   "a readable CSV file, relative to the mission file");
   }
   try {

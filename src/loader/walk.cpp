@@ -103,7 +103,19 @@ class Walker {
   Place place_of(const At& at, const Place& fallback) const {
     if (!at.source->positioned()) return at.source->whole();
     const auto& mark = at.node.Mark();
-    return mark.pos < 0 ? fallback : at.source->place(mark);
+    if (mark.pos < 0) return fallback;
+    // An empty value ("description:" and nothing after it) is a null that yaml-cpp marks at the
+    // next token, often lines below: name the key instead. A null written out (~, null) is where
+    // it was written.
+    if (at.node.IsNull() && !written_null_at(at.source->text(), static_cast<std::size_t>(mark.pos))) return fallback;
+    return at.source->place(mark);
+  }
+
+  static bool written_null_at(const std::string& text, std::size_t pos) {
+    for (const char* word : {"~", "null", "Null", "NULL"}) {
+      if (text.compare(pos, std::char_traits<char>::length(word), word) == 0) return true;
+    }
+    return false;
   }
 
   // yaml-cpp reports "?" for plain scalars and untagged collections, "!" for quoted and block
@@ -265,7 +277,15 @@ class Walker {
       const std::string item_path = join(path, std::to_string(out.items.size() + 1));
       out.items.push_back(text(At{*it, at.source}, element, item_path, here));
     }
+    out.written = written_list(out);
     return out;
+  }
+
+  // How a message shows a list it found: its items as they were shown, in brackets.
+  static std::string written_list(const Checked& list) {
+    std::string shown = "[";
+    for (const Checked& item : list.items) shown += (shown.size() > 1 ? ", " : "") + item.written;
+    return shown + "]";
   }
 
   Checked leaf(Checked::Type type, const std::string& path, const Place& here, std::string written) const {
@@ -327,6 +347,7 @@ class Walker {
       const std::string item_path = join(path, std::to_string(out.items.size() + 1));
       out.items.push_back(quantity(At{*it, at.source}, element, item_path, here));
     }
+    out.written = written_list(out);
     return out;
   }
 

@@ -93,7 +93,8 @@ std::string injection_text(const Summary& summary, const MissionSettings& missio
                    {"apogee (km)"},
                    {"period (s)"},
                    {"orbit", Align::left}});
-  // Fixed decimals keep the columns aligned; summary.json and injection-table.csv keep every digit.
+  // Fixed decimals keep the columns aligned; summary.json and injection-table.csv keep every
+  // digit (degrees to 12 significant digits, see degrees_for_output).
   const auto fixed = [](double value, int decimals) {
     return std::isfinite(value) ? fmt::format("{:.{}f}", value, decimals) : std::string("-");
   };

@@ -294,6 +294,10 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
     }
   };
   auto trial = [&](const std::vector<double>& values, std::vector<double>& residuals) {
+    // Only the last trial's failure explains a stop: the line search may recover from a failed
+    // candidate, and a later stop (a Jacobian column out of range) must not report that one.
+    failed_flight.reset();
+    out_of_range.clear();
     for (std::size_t j = 0; j < n; ++j) {
       set_stage_parameter(trial_stages[target.vary[j].parameter.stage_index], target.vary[j].parameter.field, values[j]);
     }

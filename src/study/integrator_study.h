@@ -23,7 +23,7 @@
 namespace ascent {
 
 struct StudyMethod {
-  std::string label;  // "rk4 x4", "rk4 split x4", "dopri5 1e-8"
+  std::string label;  // "rk4 x4", "rk4 split x4", "dopri5 1e-08"
   IntegratorSettings integrator;
   int mesh_factor = 1;  // every stage's intervals multiplied by this (rk4)
 };

@@ -39,7 +39,10 @@ MissionStudy run_mission_study(const MissionSettings& mission, const std::string
                                                      : std::fabs(row.run.target_values.front() - c_ref) / std::fabs(c_ref);
     row.solved_error = row.run.solved.final ? final_state_error(*row.run.solved.final, *study.reference.solved.final)
                                             : std::nan("");
-    row.fixed_error = final_state_error(row.flight.final, study.reference_flight.final);
+    // A flight that failed (ground impact, say) has no final state to measure.
+    row.fixed_error = row.flight.outcome.termination == Termination::ok
+                          ? final_state_error(row.flight.final, study.reference_flight.final)
+                          : std::nan("");
     row.observed_order = std::nan("");
     if (is_rk4(method) && method.mesh_factor > 1) {
       const StudyRow& coarser = study.rows.back();  // the same kind of mesh with half the intervals
@@ -90,12 +93,16 @@ std::string study_markdown(const MissionStudy& study, bool with_times) {
   }
   out += "\n";
   const StudyRow& report_mesh = study.rows.front();
-  out += fmt::format(
-      "The report's mesh: tilt amplitude off by {} relative ({:.3g} rad/s), final altitude by {:.3g} m; flown with "
-      "the reference's amplitude it misses the final state by {} (the target absorbs part of the mesh's error into "
-      "the amplitude).\n",
-      error_text(report_mesh.target_error), report_mesh.run.target_values.front() - c_ref,
-      report_mesh.run.solved.final->altitude_m - y_ref.altitude_m, error_text(report_mesh.fixed_error));
+  if (!report_mesh.run.solved.ok() || !report_mesh.run.solved.final || report_mesh.run.target_values.empty()) {
+    out += fmt::format("The report's mesh failed: {}.\n", report_mesh.run.solved.reason);
+  } else {
+    out += fmt::format(
+        "The report's mesh: tilt amplitude off by {} relative ({:.3g} rad/s), final altitude by {:.3g} m; flown with "
+        "the reference's amplitude it misses the final state by {} (the target absorbs part of the mesh's error into "
+        "the amplitude).\n",
+        error_text(report_mesh.target_error), report_mesh.run.target_values.front() - c_ref,
+        report_mesh.run.solved.final->altitude_m - y_ref.altitude_m, error_text(report_mesh.fixed_error));
+  }
   const StudyRow* rk4 = cheapest_within(study, 1e-8, is_rk4);
   const StudyRow* dopri5 = cheapest_within(study, 1e-8, is_dopri5);
   const auto cheapest = [](const StudyRow* row, const char* none) {

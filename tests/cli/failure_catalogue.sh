@@ -73,6 +73,11 @@ case $row in
       --set 'targets.1.guesses=[3 m, 4 m]' ;;
   runaway_secant_step)
     expect solve "$P1" --set targets.1.vary=burn2.diameter --set 'targets.1.guesses=[3 m, 4 m]' ;;
+  singular_jacobian)
+    expect solve tests/fixtures/newton/two-tilts.yaml --set 'targets.1.vary=[burn1.tilt.amplitude, coast2.diameter]' \
+      --set 'targets.1.start=[-0.006, 3 m]' --set 'targets.1.tolerance=[1e-9, 1e-6 m]' ;;
+  capability_not_bracketed)
+    expect solve missions/vehicle/table6-payload-capability.yaml --set 'capability.bracket=[5000 lb, 8000 lb]' ;;
   goal_missed)
     expect solve "$P1" --set targets.1.tolerance=0.01 ;;
   check_mismatch)

@@ -18,6 +18,7 @@ copy() {  # FILE
 }
 while IFS= read -r -d '' file; do copy "$file"; done < <(
   find "$source_dir/missions" "$source_dir/tests/fixtures/good" "$source_dir/tests/fixtures/bad" \
+    "$source_dir/tests/fixtures/newton" \
     -name '*.yaml' -type f -print0)
 while IFS= read -r -d '' file; do copy "$file"; done < <(
   find "$source_dir/tests/fuzz/corpus" -type f ! -name '*.md' -print0)

@@ -34,11 +34,15 @@
 //    landed step ends in past its crossing and far below a step (0.01 .. 10 s). Zero for dopri5
 //    (tolerances 1e-6, 1e-10, 1e-13) and split RK4 (1x, 8x, 64x); and, so the count can fail,
 //    every tilt window edge and state crossing for the report's own mesh.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -196,7 +200,11 @@ int straddling_steps(const MissionSettings& m, const std::vector<Row>& rows, dou
   }
   const FlightPlan plan = make_flight_plan(m, m.stages);
   const FlightEventList<State> list = flight_events<State>(plan, false);
-  EXPECT_EQ(list.events.size(), 9u + 3u + 1u);  // Table 1's nine edges, three Mach points, impact
+  if (m.environment.atmosphere == AtmosphereModel::rally6 && m.environment.aerodynamics == AerodynamicsModel::rally6) {
+    EXPECT_EQ(list.events.size(), 9u + 3u + 1u);  // Table 1's nine edges, three Mach points, impact
+  } else {
+    EXPECT_GT(list.events.size(), 1u);  // the models' edges, besides impact
+  }
   int n = 0;
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const double a = rows[k - 1].time, b = rows[k].time;
@@ -232,6 +240,46 @@ TEST_P(Study, NoStepStraddlesADiscontinuity) {
   const int on_report_mesh = straddling_steps(fixed, rows_of(fixed, report), d);
   std::printf("[ Run %d: steps of the report's mesh straddling a discontinuity: %d ]\n", GetParam(), on_report_mesh);
   EXPECT_GE(on_report_mesh, GetParam() == 1 ? 10 : 12);
+}
+
+// The same for the other models' discontinuities, on Run 1 flown with its first guess: US76's
+// layer edges (missions/rally6/problem-1-us1976.yaml), and a table atmosphere and a table of
+// aerodynamic coefficients, whose every row is a kink and whose last atmosphere row a jump to
+// vacuum (rows made up for the test: an exponential atmosphere every 20 km to 120 km, five Mach
+// rows). The tables are written to a scratch folder and named by absolute path with --set.
+TEST(StudyOtherModels, NoStepStraddlesADiscontinuity) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("ascent-straddle-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream atmo(dir / "atmo.csv");
+    atmo << "altitude_km,pressure_pa,density_kg_m3\n";
+    for (int km = 0; km <= 120; km += 20) {
+      atmo << km << "," << 101325.0 * std::exp(-km / 7.2) << "," << 1.225 * std::exp(-km / 7.5) << "\n";
+    }
+    std::ofstream aero(dir / "aero.csv");
+    aero << "mach,cd0,cdl,lift_slope\n0,0.25,2,3\n0.8,0.3,2.5,3.5\n1.2,0.5,3,4\n2,0.4,2.5,3.5\n5,0.3,2,3\n";
+  }
+  const std::vector<MissionSettings> missions = {
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/rally6/problem-1-us1976.yaml"),
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/rally6/problem-1.yaml",
+                        {{"environment.atmosphere", "{model: table, file: " + (dir / "atmo.csv").string() + "}"},
+                         {"environment.aerodynamics", "{model: table, file: " + (dir / "aero.csv").string() + "}"}}),
+  };
+  std::filesystem::remove_all(dir);
+  IntegratorSettings split, report;
+  split.split_at_events = true;
+  for (const MissionSettings& m : missions) {
+    for (double tol : {1e-6, 1e-10}) {
+      IntegratorSettings adaptive;
+      adaptive.method = IntegratorMethod::dopri5;
+      adaptive.tolerance = tol;
+      EXPECT_EQ(straddling_steps(m, rows_of(m, adaptive), 1e-6), 0) << m.name << " dopri5 " << tol;
+    }
+    EXPECT_EQ(straddling_steps(m, rows_of(m, split), 1e-6), 0) << m.name << " split RK4";
+    // So the count can fail: the report's mesh steps across some of these models' edges too.
+    EXPECT_GT(straddling_steps(m, rows_of(m, report), 1e-6), 0) << m.name << " report's mesh";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Runs, Study, ::testing::Values(1, 2), [](const auto& info) {

@@ -26,14 +26,16 @@ for duration in "${durations[@]}"; do
 done
 [[ $case_number == 6 ]] || fail "the loop ran $case_number solves"
 
-"$PYTHON" - "$SCRATCH" <<'PY' || fail "the sweep and the solves disagree"
+# compare SWEEP_NAME SOLVE_PREFIX CASES: each sweep row against the solve of the same case.
+compare() {
+  "$PYTHON" - "$SCRATCH" "$1" "$2" "$3" <<'PY' || fail "the sweep $1 and the solves disagree"
 import csv, json, sys
-scratch = sys.argv[1]
-rows = list(csv.DictReader(open(f"{scratch}/sweep.out", newline="")))
-assert len(rows) == 6, f"{len(rows)} rows"
+scratch, sweep, prefix, cases = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+rows = list(csv.DictReader(open(f"{scratch}/{sweep}.out", newline="")))
+assert len(rows) == cases, f"{len(rows)} rows"
 bad = 0
 for row in rows:
-    solved = json.load(open(f"{scratch}/solve{row['case']}.out"))
+    solved = json.load(open(f"{scratch}/{prefix}{row['case']}.out"))
     pairs = [("target1_value", solved["targets"][0]["value"])]
     pairs += [(f"final_{key}", solved["final"][key])
               for key in ("time_s", "speed_km_s", "flight_path_angle_rad", "altitude_km", "range_km", "mass_kg")]
@@ -44,5 +46,22 @@ for row in rows:
     assert row["status"] == "ok" and solved["status"] == "ok"
 sys.exit(1 if bad else 0)
 PY
+}
+compare sweep solve 6
+
+# The report's IMA option in vehicle form: a payload change moves every stage mass, derived again
+# per case, exactly as `solve --set vehicle.payload=...` derives them.
+VEHICLE="$SOURCE_DIR/missions/vehicle/table6-problem-1.yaml"
+payloads=("9000 lb" "11000 lb")
+run payload_sweep "$ASCENT" sweep "$VEHICLE" --vary "vehicle.payload=9000 lb,11000 lb" --jobs 2
+expect_status payload_sweep 0
+case_number=0
+for payload in "${payloads[@]}"; do
+  case_number=$((case_number + 1))
+  run "payload$case_number" "$ASCENT" solve "$VEHICLE" --set "vehicle.payload=$payload" --format json \
+    --out "$SCRATCH/payload-$case_number"
+  expect_status "payload$case_number" 0
+done
+compare payload_sweep payload 2
 
 finish

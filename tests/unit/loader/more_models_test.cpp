@@ -150,6 +150,17 @@ TEST_F(TableFiles, TableProblemsPointAtTheTableLine) {
     EXPECT_EQ(e.line(), 6);
     EXPECT_NE(e.found().find("cannot be read"), std::string::npos) << e.what();
   }
+  // DirectoryReadAsAnEmptyTable (fixed): a directory opens as a stream on Linux and read as an
+  // empty table, reported at the directory's path with no line. It is an error at `file`.
+  const std::string directory = write("d.yaml", with_environment("  atmosphere: {model: table, file: tables}\n"));
+  try {
+    load_mission_file(directory);
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), directory);
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(e.found().find("is a directory"), std::string::npos) << e.what();
+  }
 }
 
 TEST(MoreModels, IntegratorKeys) {

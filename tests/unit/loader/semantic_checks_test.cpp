@@ -95,6 +95,14 @@ TEST(SemanticChecks, TargetOrder) {
   EXPECT_EQ(error_of(edited(two, "    at: burn1", "    at: coast1")),
             "m.yaml:30:11: targets.2.vary: found \"coast1.duration\", expected a value of a stage after coast1, where "
             "targets.1 is met: a later target must not change what an earlier one converged");
+  // ListVaryFoundNothing (fixed): with a list in vary the message showed "found , expected".
+  const std::string listed = edited(m, "tolerance: 2e-6", "tolerance: 2e-6\n    at: coast1") +
+                             "  - vary: [coast1.duration, burn1.duration]\n    start: [10 s, 120 s]\n"
+                             "    speed: 2 km/s\n    altitude: 50 km\n    tolerance: [1e-3 s, 1e-3 s]\n";
+  EXPECT_EQ(error_of(listed),
+            "m.yaml:30:11: targets.2.vary: found [\"coast1.duration\", \"burn1.duration\"], expected a value of a "
+            "stage after coast1, where targets.1 is met: a later target must not change what an earlier one "
+            "converged");
 }
 
 TEST(SemanticChecks, EnvironmentAndTolerances) {

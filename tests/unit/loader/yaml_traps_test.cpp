@@ -111,6 +111,18 @@ TEST(YamlTraps, EmptyFiles) {
   EXPECT_EQ(error_of("~\n"), "m.yaml:1:1: found no value, expected a mission: a mapping with keys " + keys_of_mission());
 }
 
+// EmptyValueReportedAtTheNextLine (fixed): yaml-cpp marks the null of "key:" with nothing after
+// it at the next token, which may be lines below or past the end of the file; the error must
+// name the key's own line and column. A null written out stays where it was written.
+TEST(YamlTraps, EmptyValueReportedAtTheNextLine) {
+  EXPECT_EQ(error_of(edited(minimal_mission(), "name: fixture\n", "name: fixture\ndescription:\n\n\n")),
+            "m.yaml:5:1: description: found no value, expected a string");
+  EXPECT_EQ(error_of(edited(minimal_mission(), "    intervals: 40\n", "    intervals:\n")),
+            "m.yaml:13:5: burn1.intervals: found no value, expected an integer from 1 to 1000000");
+  EXPECT_EQ(error_of(minimal_mission() + "description:\n"), "m.yaml:29:1: description: found no value, expected a string");
+  EXPECT_EQ(error_of(minimal_mission() + "description: ~\n"), "m.yaml:29:14: description: found no value, expected a string");
+}
+
 TEST(YamlTraps, DeepNestingIsAnErrorNotACrash) {
   const std::string text = "name: x\nstages: " + std::string(10000, '[') + "\n";
   EXPECT_EQ(error_of(text), "m.yaml:3:1: found collections nested 500 levels deep, where the YAML parser stops, expected a "

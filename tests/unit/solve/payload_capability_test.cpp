@@ -136,5 +136,29 @@ TEST(PayloadCapability, InertialSpeedWithoutALaunchSiteIsTheFinalSpeed) {
   EXPECT_NEAR(capability_condition_value(CapabilityCondition::perigee_altitude, m, s), s.final->altitude_m, 1.0);
 }
 
+// With a launch site the inertial-speed condition is the rotating Earth's (Eq. 25): the summary's
+// injection speed, not the final speed. Due east from 28.5 deg adds ~0.41 km/s, so a floor of
+// 8.2 km/s is met near the perigee-altitude capability (measured: 4595.17 kg, 14 kg more).
+TEST(PayloadCapability, InertialSpeedWithALaunchSiteIsTheInjectionSpeed) {
+  MissionSettings m = capability_mission();
+  LaunchSiteSettings site;
+  site.latitude_rad = 28.5 * M_PI / 180.0;
+  site.azimuths_rad = {M_PI / 2.0};
+  site.rotation_stage_index = 1;
+  m.launch_site = site;
+  m.capability->condition = CapabilityCondition::inertial_speed;
+  m.capability->minimum = 8200.0;
+  const Summary s = solve_mission(m);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  ASSERT_TRUE(s.capability && !s.injections.empty());
+  EXPECT_EQ(capability_condition_value(CapabilityCondition::inertial_speed, m, s), s.injections.front().inertial_speed_m_s);
+  EXPECT_GT(s.injections.front().inertial_speed_m_s, s.final->speed_m_s + 400.0);
+  EXPECT_GE(s.injections.front().inertial_speed_m_s, 8200.0);
+  EXPECT_LE(s.capability->not_reaching_kg - s.capability->payload_kg, m.capability->tolerance_kg);
+  // A regression guard on this program's value: the bisection stops within its 1 kg tolerance of
+  // the true capability, so two tolerances allow any bracket pattern.
+  EXPECT_NEAR(s.capability->payload_kg, 4595.17, 2.0);
+}
+
 }  // namespace
 }  // namespace ascent
