@@ -1,5 +1,10 @@
 #include "cli/run_cli.h"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -68,14 +73,26 @@ int run_cli(int argc, char** argv) {
   }
 
   try {
-    if (solve_command->parsed()) return run_solve(solve);
-    if (sweep_command->parsed()) return run_sweep(sweep);
-    if (check_command->parsed()) return run_check(check);
-    if (validate_command->parsed()) return run_validate(validate);
-    if (schema_command->parsed()) return run_schema();
-    if (atmosphere_command->parsed()) return run_atmosphere(atmosphere);
-    if (study_command->parsed()) return run_study(study);
-    if (apogee_command->parsed()) return run_apogee(apogee);
+    const auto run = [&]() -> std::optional<int> {
+      if (solve_command->parsed()) return run_solve(solve);
+      if (sweep_command->parsed()) return run_sweep(sweep);
+      if (check_command->parsed()) return run_check(check);
+      if (validate_command->parsed()) return run_validate(validate);
+      if (schema_command->parsed()) return run_schema();
+      if (atmosphere_command->parsed()) return run_atmosphere(atmosphere);
+      if (study_command->parsed()) return run_study(study);
+      if (apogee_command->parsed()) return run_apogee(apogee);
+      return std::nullopt;
+    };
+    if (const std::optional<int> status = run()) {
+      // Rows or a report lost on the way out (a full disk, a closed pipe's reader gone) must not
+      // pass as success: a sweep's or a check's output is its result.
+      if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        print_error(fmt::format("cannot write standard output: {}", std::strerror(errno)));
+        return exit_invalid_input;
+      }
+      return *status;
+    }
   } catch (const InputError& error) {
     print_error(error.what());
     return exit_invalid_input;

@@ -132,8 +132,16 @@ CLI::App* add_sweep_command(CLI::App& app, SweepOptions& options) {
   command->add_option("--samples", options.samples, "Draws per grid point, for the distributions")
       ->type_name("N")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
+  // CLI11 reads "-1" into an unsigned as 2^64 - 1: a seed is a whole number from 0 up.
   command->add_option("--seed", options.seed, "Seed S of the draws (SplitMix64 of S, case, column)")
       ->type_name("S")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos
+                       ? std::string()
+                       : "found " + text + ", expected a whole number from 0 to 18446744073709551615";
+          },
+          "0..2^64-1"))
       ->capture_default_str();
   command->add_option("--jobs", options.jobs, "Worker threads (default: the CPUs this process may use)")
       ->type_name("N")

@@ -7,6 +7,7 @@
 #include "loader/bind.h"
 #include "loader/block_reader.h"
 #include "loader/value_checks.h"
+#include "vehicle/derive_stages.h"
 
 namespace ascent::loader {
 
@@ -137,6 +138,14 @@ class Checker {
     // The first stage any varied value affects: where the target's trials start.
     std::size_t varied = t.vary.front().parameter.stage_index;
     for (const TargetVariable& v : t.vary) varied = std::min(varied, v.parameter.stage_index);
+    for (const TargetVariable& v : t.vary) {
+      if (m_.vehicle && derived_from_vehicle(v.parameter.field)) {
+        fail_key(r, "vary", r.member("vary")->written,
+                 fmt::format("a value the vehicle form leaves to the mission ({} is derived from the vehicle): a "
+                             "stage's duration or tilt",
+                             v.path));
+      }
+    }
     if (t.at_stage_index < varied) {
       fail_key(r, "at", r.member("at")->written,
                fmt::format("a stage at or after {}, the stage targets.{}.vary changes", m_.stages[varied].id, j + 1));

@@ -16,6 +16,7 @@
 #include "solve/payload_capability.h"
 #include "solve/secant.h"
 #include "solve/stage_parameter.h"
+#include "vehicle/derive_stages.h"
 
 namespace ascent {
 namespace {
@@ -139,6 +140,25 @@ struct StoredState {
   State state = launch_state();
 };
 
+// In the vehicle form a stage's duration decides the propellant it leaves, hence the masses of
+// every later stage of motion: when a target varies a duration, the stages are derived again
+// from the vehicle (the loader lets a target vary no other value the vehicle sets). Empty, or
+// why the stages cannot be derived (a burn longer than its propellant lasts).
+std::string derive_again_for_durations(const MissionSettings& mission, const TargetSettings& target,
+                                       std::vector<StageSettings>& stages) {
+  if (!mission.vehicle) return "";
+  bool duration = false;
+  for (const TargetVariable& v : target.vary) duration = duration || v.parameter.field == StageField::duration;
+  if (!duration) return "";
+  DerivedVehicle derived = derive_vehicle(with_motion_durations(*mission.vehicle, stages), stages);
+  if (derived.problem) {
+    const VehicleProblem& p = *derived.problem;
+    return fmt::format("{}.{}: {}", stages[p.motion_index].id, p.key, p.found);
+  }
+  stages = std::move(derived.stages);
+  return "";
+}
+
 // Solves one target by the secant method; on success writes the converged value into `stages`.
 bool solve_target(const MissionSettings& mission, std::size_t target_index, const StoredState& stored,
                   std::vector<StageSettings>& stages, const SolveObservers& observers, Summary& summary) {
@@ -156,6 +176,7 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
     StageSettings& varied = trial_stages[variable.parameter.stage_index];
     set_stage_parameter(varied, variable.parameter.field, value);
     out_of_range = stage_out_of_range(varied);
+    if (out_of_range.empty()) out_of_range = derive_again_for_durations(mission, target, trial_stages);
     if (!out_of_range.empty()) {
       out_of_range_value = value;
       return false;
@@ -227,6 +248,7 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
   }
   result.converged = true;
   set_stage_parameter(stages[variable.parameter.stage_index], variable.parameter.field, value);
+  derive_again_for_durations(mission, target, stages);  // flown as a trial already: derivable
   return true;
 }
 
@@ -308,6 +330,11 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
         report(values, no_residuals);
         return false;
       }
+    }
+    if (const std::string problem = derive_again_for_durations(mission, target, trial_stages); !problem.empty()) {
+      out_of_range = fmt::format("trial values ({}) are out of range: {}", values_text(target, values), problem);
+      report(values, no_residuals);
+      return false;
     }
     const FlightPlan plan = make_flight_plan(mission, trial_stages);
     const FlightOutcome outcome =
@@ -391,6 +418,7 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
   for (std::size_t j = 0; j < n; ++j) {
     set_stage_parameter(stages[target.vary[j].parameter.stage_index], target.vary[j].parameter.field, result.values[j]);
   }
+  derive_again_for_durations(mission, target, stages);  // flown as a trial already: derivable
   return true;
 }
 

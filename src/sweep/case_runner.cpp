@@ -28,7 +28,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
   // flows and thrusts, which a stage value of this case must then override.
   bool vehicle_changed = false;
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    if (!changes_vehicle(plan_.columns[j].path)) continue;
+    if (!changes_vehicle(mission_, plan_.columns[j].path)) continue;
     write_value(mission_, plan_.columns[j].path, values_[j]);
     vehicle_changed = true;
   }
@@ -41,7 +41,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
     }
   }
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    if (!changes_vehicle(plan_.columns[j].path)) write_value(mission_, plan_.columns[j].path, values_[j]);
+    if (!changes_vehicle(mission_, plan_.columns[j].path)) write_value(mission_, plan_.columns[j].path, values_[j]);
   }
   outcome_.reason = settings_out_of_range(mission_);
   if (!outcome_.reason.empty()) return outcome_;

@@ -93,6 +93,24 @@ PoolOutcome run_in_order(CaseRange items, unsigned jobs, std::atomic<bool>& stop
   };
 
   std::vector<std::thread> workers;
+  // Stops and joins the workers however this function is left: a thread that cannot be started
+  // or an exception from the caller's callbacks must not destroy joinable threads
+  // (std::terminate). Joining twice is harmless: joined threads are no longer joinable.
+  auto stop_and_join = [&] {
+    {
+      // Under the lock, so a worker between its window test and its wait cannot miss it.
+      const std::lock_guard<std::mutex> lock(mutex);
+      stop.store(true);  // finished or stopping: no worker starts another item
+    }
+    window_moved.notify_all();
+    for (std::thread& worker : workers) {
+      if (worker.joinable()) worker.join();
+    }
+  };
+  struct JoinOnExit {
+    decltype(stop_and_join)& join;
+    ~JoinOnExit() { join(); }
+  } join_on_exit{stop_and_join};
   {
     const SignalsBlocked blocked;
     for (unsigned w = 0; w < jobs; ++w) workers.emplace_back(work, w);
@@ -140,13 +158,7 @@ PoolOutcome run_in_order(CaseRange items, unsigned jobs, std::atomic<bool>& stop
     }
   }
 
-  {
-    // Under the lock, so a worker between its window test and its wait cannot miss it.
-    const std::lock_guard<std::mutex> lock(mutex);
-    stop.store(true);  // finished or stopping: no worker starts another item
-  }
-  window_moved.notify_all();
-  for (std::thread& worker : workers) worker.join();
+  stop_and_join();
   if (error) std::rethrow_exception(error);
   if (outcome.stopped) {
     // The items that finished while the running ones were stopped, as far as they run in order.

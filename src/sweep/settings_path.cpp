@@ -10,6 +10,7 @@
 #include "loader/suggest.h"
 #include "loader/yaml_scalar.h"
 #include "solve/stage_parameter.h"
+#include "vehicle/derive_stages.h"
 
 namespace ascent::sweep {
 namespace {
@@ -89,6 +90,7 @@ std::vector<SettingsPath> sweepable_paths(const MissionSettings& mission) {
     for (const loader::VariedField& v : loader::varied_fields()) {
       if (v.suffix.substr(0, 5) == "tilt." && !stage.tilt) continue;
       if (is_targets_own(mission, i, v.field)) continue;
+      if (mission.vehicle && derived_from_vehicle(v.field)) continue;  // vary the vehicle instead
       SettingsPath p;
       p.text = stage.id + "." + std::string(v.suffix);
       p.place = Place::stage_field;
@@ -195,6 +197,18 @@ SettingsPath resolve_settings_path(const MissionSettings& mission, std::string_v
                        "a value no target varies: each case's target would overwrite it");
     }
   }
+  if (mission.vehicle) {
+    for (const StageSettings& stage : mission.stages) {
+      for (const loader::VariedField& v : loader::varied_fields()) {
+        if (derived_from_vehicle(v.field) && text == stage.id + "." + std::string(v.suffix)) {
+          throw InputError(InputError::Kind::semantic, "--vary", 0, 0, std::string(text),
+                           "a value derived from the vehicle",
+                           "vehicle.payload, a stage's duration or tilt, or another value of the mission: in the "
+                           "vehicle form the stages' masses, flows, thrusts and diameters come from the vehicle");
+        }
+      }
+    }
+  }
   std::string expected = kExpectedPath;
   if (const auto guess = loader::nearest(text, known)) expected += " (did you mean " + *guess + "?)";
   throw InputError(InputError::Kind::shape, "--vary", 0, 0, "",
@@ -228,7 +242,12 @@ double read_value(const MissionSettings& mission, const SettingsPath& path) {
 
 void write_value(MissionSettings& mission, const SettingsPath& path, double value) {
   switch (path.place) {
-    case Place::stage_field: set_stage_parameter(mission.stages[path.index], path.stage_field, value); return;
+    case Place::stage_field:
+      set_stage_parameter(mission.stages[path.index], path.stage_field, value);
+      if (mission.vehicle && path.stage_field == StageField::duration) {
+        mission.vehicle->motion.at(path.index).duration_s = value;
+      }
+      return;
     case Place::stage_intervals: mission.stages[path.index].intervals = static_cast<int>(value); return;
     case Place::environment: mission.environment.*environment_member(path.environment_field).member = value; return;
     case Place::integrator_tolerance: mission.integrator.tolerance = value; return;

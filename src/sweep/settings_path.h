@@ -56,11 +56,16 @@ SettingsPath resolve_settings_path(const MissionSettings& mission, std::string_v
 double read_value(const MissionSettings& mission, const SettingsPath& path);
 
 // Writes `value` (SI; an integer field takes it truncated, the caller has checked it). A vehicle
-// value leaves the stages of motion stale until derive_stages(mission) (vehicle/derive_stages.h).
+// value (changes_vehicle) leaves the stages of motion stale until derive_stages(mission)
+// (vehicle/derive_stages.h); a duration is then written into the vehicle's plan too.
 void write_value(MissionSettings& mission, const SettingsPath& path, double value);
 
-// True for the values whose change requires the stages of motion to be derived again.
-inline bool changes_vehicle(const SettingsPath& path) { return path.place == Place::vehicle_payload; }
+// True for the values whose change requires the stages of motion to be derived again: the
+// payload, and in the vehicle form a stage's duration (the propellant a burn leaves).
+inline bool changes_vehicle(const MissionSettings& mission, const SettingsPath& path) {
+  return path.place == Place::vehicle_payload ||
+         (mission.vehicle && path.place == Place::stage_field && path.stage_field == StageField::duration);
+}
 
 // Empty when a case's settings can be flown; otherwise why not, naming the value, e.g.
 // "burn1: duration -3 s is not positive". The checks are those a changed value can break.

@@ -182,4 +182,26 @@ void derive_stages(MissionSettings& mission) {
   mission.stages = std::move(derived.stages);
 }
 
+bool derived_from_vehicle(StageField field) {
+  switch (field) {
+    case StageField::initial_mass:
+    case StageField::mass_flow:
+    case StageField::vacuum_thrust:
+    case StageField::thrust_ratio:
+    case StageField::diameter: return true;
+    case StageField::duration:
+    case StageField::tilt_amplitude:
+    case StageField::tilt_start:
+    case StageField::tilt_duration: return false;
+  }
+  return false;
+}
+
+VehicleSettings with_motion_durations(VehicleSettings vehicle, const std::vector<StageSettings>& stages) {
+  for (std::size_t i = 0; i < vehicle.motion.size() && i < stages.size(); ++i) {
+    vehicle.motion[i].duration_s = stages[i].duration_s;
+  }
+  return vehicle;
+}
+
 }  // namespace ascent

@@ -53,6 +53,16 @@ struct DerivedVehicle {
 // diameter is that of the lowest stage attached (the top stage's once all are gone).
 DerivedVehicle derive_vehicle(const VehicleSettings& vehicle, const std::vector<StageSettings>& motion_stages);
 
+// In the vehicle form, the stage values the vehicle sets (initial mass, mass flow, thrust, thrust
+// ratio, diameter): a target or a sweep must vary the vehicle instead. A stage's duration and
+// tilt stay the mission's, and a changed duration is derived again (with_motion_durations).
+bool derived_from_vehicle(StageField field);
+
+// The vehicle with each stage of motion's plan taking its duration from `stages` (what a target
+// or a sweep has written there), so that derive_vehicle() carries the propellant a shortened burn
+// leaves into the later stages' masses.
+VehicleSettings with_motion_durations(VehicleSettings vehicle, const std::vector<StageSettings>& stages);
+
 // mission.stages re-derived from mission.vehicle, if it has one. Throws std::invalid_argument
 // with the problem when they cannot be (the loader rejects such missions, so only a change made
 // after loading can cause it).

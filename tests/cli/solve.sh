@@ -104,4 +104,15 @@ expect_status set 0
 [[ $(json_field "$SCRATCH/runs/p1-set/summary.json" 'd["final"]["time_s"] == 300') == True ]] ||
   fail "--set coast2.duration was not applied: final time $(json_field "$SCRATCH/runs/p1-set/summary.json" 'd["final"]["time_s"]')"
 
+
+# StdoutWriteErrorsPassedAsSuccess (fixed): a report that cannot be written (here a full disk) is
+# an error, exit 2, not a silent success.
+if [[ -w /dev/full ]]; then
+  "$ASCENT" schema >/dev/full 2>"$SCRATCH/full.err"
+  status=$?
+  [[ $status == 2 ]] || fail "ascent schema >/dev/full exited $status, expected 2"
+  grep -qF "ascent: cannot write standard output: No space left on device" "$SCRATCH/full.err" ||
+    fail "no write error on stderr: $(cat "$SCRATCH/full.err")"
+fi
+
 finish

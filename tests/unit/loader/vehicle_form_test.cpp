@@ -96,6 +96,15 @@ TEST(VehicleForm, WrittenDerivedValuesMustAgree) {
             "the vehicle, or no initial_mass: in the vehicle form the stages of motion follow from the vehicle");
 }
 
+// TargetVariedADerivedValue (fixed): a target could vary a value the vehicle sets
+// (burn1.mass_flow), which the solver then changed in the stage alone, against the vehicle.
+TEST(VehicleForm, TargetsVaryOnlyWhatTheVehicleLeavesToTheMission) {
+  EXPECT_EQ(error_of(table6(), {{"targets.1.vary", "burn1.mass_flow"}, {"targets.1.guesses", "[900 kg/s, 950 kg/s]"}}),
+            "--set: targets.1.vary: found \"burn1.mass_flow\", expected a value the vehicle form leaves to the "
+            "mission (burn1.mass_flow is derived from the vehicle): a stage's duration or tilt");
+  EXPECT_EQ(error_of(table6(), {{"targets.1.vary", "coast1.duration"}, {"targets.1.guesses", "[10 s, 12 s]"}}), "loaded");
+}
+
 TEST(VehicleForm, VehicleChecks) {
   const std::string m = fixture();
   EXPECT_EQ(error_of(edited(m, "propellant_mass: 264000 lb", "propellant_mass: 300000 lb")),

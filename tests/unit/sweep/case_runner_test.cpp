@@ -5,6 +5,7 @@
 // the same converged values), so the reference is computed that way here and compared with ==.
 // Failures: a tilt window that no longer fits its stage, mass exhausted, a secant that runs out of
 // updates, each a failed outcome with its reason (stage_out_of_range's and the solve's own words).
+// The vehicle form: a burn's duration derives the later stages' masses again, as --set does.
 // Allocation: the case's heap allocations are counted with the step count multiplied by ten and
 // the trial count unchanged; they must be equal (nothing is allocated per step).
 #include <gtest/gtest.h>
@@ -44,8 +45,8 @@ struct Reference {
   StateRecord final;
 };
 
-Reference solved_with(const std::string& mission, const std::vector<Override>& sets) {
-  const Summary summary = solve_mission(report_mission(mission, sets));
+Reference solved(const MissionSettings& mission) {
+  const Summary summary = solve_mission(mission);
   EXPECT_TRUE(summary.ok()) << summary.reason;
   Reference r;
   for (const TargetResult& t : summary.targets) r.targets.push_back(t.values[0]);
@@ -62,6 +63,10 @@ void expect_same(const CaseOutcome& got, const Reference& want, const std::strin
   EXPECT_EQ(got.final.altitude_m, want.final.altitude_m) << what;
   EXPECT_EQ(got.final.range_m, want.final.range_m) << what;
   EXPECT_EQ(got.final.mass_kg, want.final.mass_kg) << what;
+}
+
+Reference solved_with(const std::string& mission, const std::vector<Override>& sets) {
+  return solved(report_mission(mission, sets));
 }
 
 TEST(CaseRunner, GivesWhatSolveWithSetGives) {
@@ -89,6 +94,29 @@ TEST(CaseRunner, DurationTargetsOfLaterStagesMoveWithAnEarlierDuration) {
   CaseRunner runner(p4, plan, stop);
   expect_same(runner.solve(1), solved_with("problem-4", {{"burn2.duration", "149.5"}}), "burn2 149.5 s");
   expect_same(runner.solve(2), solved_with("problem-4", {{"burn2.duration", "152"}}), "burn2 152 s");
+}
+
+// VehicleDurationLeftTheStagesStale (fixed): in the vehicle form a case's burn duration was written
+// into the stage alone, so the later stages kept the masses of a full burn and a burn longer than
+// its propellant flew. It now goes into the vehicle's plan and the stages are derived again, as
+// the loader does for --set; the values the vehicle sets cannot be varied at all.
+TEST(CaseRunner, VehicleDurationsDeriveTheStagesAgain) {
+  const MissionSettings t6 = ascent::testing::vehicle_mission("table6-problem-1");
+  const SweepPlan plan = make_sweep_plan(t6, {"burn1.duration=100 s,110 s,125 s"}, std::nullopt, 0);
+  std::atomic<bool> stop{false};
+  CaseRunner runner(t6, plan, stop);
+  expect_same(runner.solve(1), solved(ascent::testing::vehicle_mission("table6-problem-1", {{"burn1.duration", "100 s"}})),
+              "burn1 100 s");
+  expect_same(runner.solve(2), solved(ascent::testing::vehicle_mission("table6-problem-1", {{"burn1.duration", "110 s"}})),
+              "burn1 110 s");
+  const CaseOutcome& too_long = runner.solve(3);
+  EXPECT_FALSE(too_long.ok);
+  EXPECT_EQ(too_long.reason.rfind("the vehicle cannot fly: burn1.duration: burning 124727 kg of first's 119748 kg", 0), 0u)
+      << too_long.reason;
+  EXPECT_EQ(ascent::testing::input_error_of([&] { make_sweep_plan(t6, {"burn1.mass_flow=900 kg/s"}, std::nullopt, 0); }),
+            "--vary: burn1.mass_flow: found a value derived from the vehicle, expected vehicle.payload, a stage's "
+            "duration or tilt, or another value of the mission: in the vehicle form the stages' masses, flows, "
+            "thrusts and diameters come from the vehicle");
 }
 
 TEST(CaseRunner, FailuresAreOutcomesWithTheirReasons) {

@@ -15,6 +15,11 @@ inline MissionSettings report_mission(const std::string& name, const std::vector
   return load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/rally6/" + name + ".yaml", overrides);
 }
 
+// missions/vehicle/<name>.yaml, likewise.
+inline MissionSettings vehicle_mission(const std::string& name, const std::vector<Override>& overrides = {}) {
+  return load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/vehicle/" + name + ".yaml", overrides);
+}
+
 // The message `action` throws as an InputError, or "no error".
 inline std::string input_error_of(const std::function<void()>& action) {
   try {
