@@ -7,7 +7,7 @@ add_executable(mission_fuzzer mission_fuzzer.cpp)
 target_link_libraries(mission_fuzzer PRIVATE ascent_core)
 target_link_options(mission_fuzzer PRIVATE -fsanitize=fuzzer)
 
-set(ASCENT_FUZZ_RUNS 40000 CACHE STRING "Executions in the fixed fuzz pass (ctest fuzz.pass)")
+set(ASCENT_FUZZ_RUNS 120000 CACHE STRING "Executions in the fixed fuzz pass (ctest fuzz.pass)")
 set(ASCENT_FUZZ_SEED 20240607 CACHE STRING "libFuzzer -seed of the fixed fuzz pass")
 
 set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/work)
