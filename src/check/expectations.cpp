@@ -195,13 +195,18 @@ std::string describe(const ExpectationResult& result) {
     return fmt::format("{}: got {}, expected {}", worst.what, worst.present ? worst.got_text : "nothing (not in the summary)",
                        worst.expected_text);
   }
-  const std::string unit = worst.unit.empty() ? "" : " " + worst.unit;
+  // Lengths and speeds in km and km/s, as the summary, the report and the missions write them
+  // (185.2 km, not 185200 m); the comparison itself was made in SI.
+  const bool per_km = worst.unit == "m" || worst.unit == "m/s";
+  const double divisor = per_km ? 1000.0 : 1.0;
+  const std::string unit = worst.unit.empty() ? "" : " " + (per_km ? "k" + worst.unit : worst.unit);
   // Shortest round-trip for got and expected: a miss in the last digits must stay visible.
-  const std::string got = worst.present ? fmt::format("{}{}", worst.got, unit) : "nothing (not in the summary)";
-  std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", worst.what, got, worst.expected.value, unit,
-                                 significant(worst.allowed, 3), unit);
+  const std::string got =
+      worst.present ? fmt::format("{}{}", worst.got / divisor, unit) : "nothing (not in the summary)";
+  std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", worst.what, got, worst.expected.value / divisor,
+                                 unit, significant(worst.allowed / divisor, 3), unit);
   if (worst.present && std::isfinite(worst.got)) {
-    text += fmt::format(" (off by {}{})", significant(worst.got - worst.expected.value, 3), unit);
+    text += fmt::format(" (off by {}{})", significant((worst.got - worst.expected.value) / divisor, 3), unit);
   }
   return text;
 }

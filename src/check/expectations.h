@@ -42,7 +42,7 @@ ExpectationResult check_expectations(const ExpectSettings& expect, const Summary
                                      const MissionSettings& mission);
 
 // What follows PASS or FAIL on the check line, e.g.
-//   final.speed: got 8423.1 m/s, expected 8424 m/s ± 0.8424 m/s (off by 0.9 m/s)
+//   final.speed: got 8.4231 km/s, expected 8.424 km/s ± 0.0008424 km/s (off by -0.0009 km/s)
 std::string describe(const ExpectationResult& result);
 
 }  // namespace ascent

@@ -20,7 +20,7 @@ grep -q '9.424 km/s' suite/sub/wrong-speed.yaml || fail "could not make the wron
 run wrong "$ASCENT" check suite/sub/wrong-speed.yaml
 expect_status wrong 1
 expect_out_contains wrong "FAIL suite/sub/wrong-speed.yaml: final.speed: got "
-expect_out_contains wrong "expected 9424 m/s ± "  # the tolerance is the mission's, in m/s
+expect_out_contains wrong "expected 9.424 km/s ± "  # the mission's value, shown in km/s as it wrote it
 [[ $(out wrong | tail -1) == "0 passed, 1 failed" ]] || fail "closing line: $(out wrong | tail -1)"
 
 # A folder: the good mission, the broken one, an invalid one and one without expect, recursive

@@ -1,7 +1,8 @@
 // The comparison behind `ascent check`. Reference: the contract's rule (interface.md, "expect and
 // ascent check"): a value passes when |got - value| <= tolerance or <= rel_tolerance * |value|;
 // `status: failed` passes only on a failed solve whose reason contains `reason`. Hand-built
-// summaries; numbers chosen exactly representable so that the boundaries are exact.
+// summaries; numbers chosen exactly representable so that the boundaries are exact. Messages show
+// lengths and speeds in km and km/s, as the summary does (values / 1000, shortest round-trip).
 #include "check/expectations.h"
 
 #include <cmath>
@@ -98,7 +99,7 @@ TEST(Expectations, WorstMissIsTheFurthestOutsideItsOwnTolerance) {
   ASSERT_TRUE(result.worst.has_value());
   EXPECT_EQ(result.worst->what, "final.speed");
   EXPECT_DOUBLE_EQ(result.worst->miss_ratio, 10.0);
-  EXPECT_EQ(describe(result), "final.speed: got 8424.5 m/s, expected 8414.5 m/s ± 1 m/s (off by 10 m/s)");
+  EXPECT_EQ(describe(result), "final.speed: got 8.4245 km/s, expected 8.4145 km/s ± 0.001 km/s (off by 0.01 km/s)");
 }
 
 TEST(Expectations, NonFiniteResultNeverPasses) {
@@ -120,7 +121,7 @@ TEST(Expectations, StageMissingFromTheSummaryIsAMiss) {
   expect.stages.back().state.altitude = absolute(89520.0, 1.0);
   const ExpectationResult result = check_expectations(expect, summary, mission());
   EXPECT_FALSE(result.passed);
-  EXPECT_EQ(describe(result), "stages.coast1.altitude: got nothing (not in the summary), expected 89520 m ± 1 m");
+  EXPECT_EQ(describe(result), "stages.coast1.altitude: got nothing (not in the summary), expected 89.52 km ± 0.001 km");
 }
 
 TEST(Expectations, UnexpectedFailureFailsWithItsReason) {
@@ -166,11 +167,12 @@ TEST(Expectations, MissesReadInPlainNumbers) {
   expect.final = ExpectedState{};
   expect.final->speed = absolute(9424.0, 0.5);  // got 8424.5
   EXPECT_EQ(describe(check_expectations(expect, ok_summary(), mission())),
-            "final.speed: got 8424.5 m/s, expected 9424 m/s ± 0.5 m/s (off by -1000 m/s)");  // -999.5 to 3 digits
-  expect.final->speed = relative(0.0, 1e-4);  // allowed 0: any miss is infinitely many tolerances
-  EXPECT_EQ(describe(check_expectations(expect, ok_summary(), mission())),
-            "final.speed: got 8424.5 m/s, expected 0 m/s ± 0 m/s (off by 8424 m/s)");  // the integer part is kept
+            "final.speed: got 8.4245 km/s, expected 9.424 km/s ± 0.0005 km/s (off by -1 km/s)");  // -0.9995 to 3 digits
   expect.final->speed = std::nullopt;
+  expect.final->mass = relative(0.0, 1e-4);  // allowed 0: any miss is infinitely many tolerances
+  EXPECT_EQ(describe(check_expectations(expect, ok_summary(), mission())),
+            "final.mass: got 4536 kg, expected 0 kg ± 0 kg (off by 4536 kg)");  // the integer part is kept
+  expect.final->mass = std::nullopt;
   expect.final->flight_path_angle = absolute(5.0e-5, 1.25e-5);  // got 0
   EXPECT_EQ(describe(check_expectations(expect, ok_summary(), mission())),
             "final.flight_path_angle: got 0 rad, expected 5e-05 rad ± 1.25e-05 rad (off by -5e-05 rad)");

@@ -86,7 +86,7 @@ TEST(InjectionExpectations, AbsentInjectionFails) {
   s.injections.clear();
   const ExpectationResult r = check_expectations(e, s, mission());
   EXPECT_FALSE(r.passed);
-  EXPECT_EQ(describe(r), "injection.inertial_speed: got nothing (not in the summary), expected 8246 m/s ± 3 m/s");
+  EXPECT_EQ(describe(r), "injection.inertial_speed: got nothing (not in the summary), expected 8.246 km/s ± 0.003 km/s");
 }
 
 }  // namespace
