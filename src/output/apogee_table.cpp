@@ -6,16 +6,12 @@
 #include <fmt/format.h>
 
 #include "analysis/orbit_elements.h"
+#include "output/csv_number.h"
 
 namespace ascent {
 namespace {
 
 constexpr double kNauticalMile_m = 1852.0;
-
-void append_number(std::string& out, double number) {
-  out += ',';
-  if (std::isfinite(number)) fmt::format_to(std::back_inserter(out), "{}", number);
-}
 
 }  // namespace
 
@@ -27,8 +23,8 @@ std::string apogee_table_csv(double gravitational_parameter_m3_s2, double earth_
     const double apogee_altitude_m =
         apogee_radius_from_perigee_speed(gravitational_parameter_m3_s2, perigee_radius_m, speed) - earth_radius_m;
     fmt::format_to(std::back_inserter(out), "{}", speed / 1000.0);
-    append_number(out, apogee_altitude_m / 1000.0);
-    append_number(out, apogee_altitude_m / kNauticalMile_m);
+    append_csv_number(out, apogee_altitude_m / 1000.0);
+    append_csv_number(out, apogee_altitude_m / kNauticalMile_m);
     out += '\n';
   }
   return out;

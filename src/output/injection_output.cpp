@@ -6,18 +6,13 @@
 
 #include <fmt/format.h>
 
+#include "output/csv_number.h"
 #include "output/text_table.h"
 
 namespace ascent {
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
-
-// Shortest round-trip, empty when not finite (CSV), like trajectory.csv.
-void append_csv_number(std::string& line, double number) {
-  line += ',';
-  if (std::isfinite(number)) fmt::format_to(std::back_inserter(line), "{}", number);
-}
 
 }  // namespace
 

@@ -1,21 +1,12 @@
 #include "output/trajectory_csv.h"
 
-#include <cmath>
-#include <iterator>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "output/csv_number.h"
+
 namespace ascent {
-namespace {
-
-// fmt's `{}` is the shortest form that reads back to the same double, whatever the locale.
-void append_number(fmt::memory_buffer& line, double number) {
-  line.push_back(',');
-  if (std::isfinite(number)) fmt::format_to(std::back_inserter(line), "{}", number);
-}
-
-}  // namespace
 
 std::string_view trajectory_csv_header() {
   // The contract's thirteen columns, then the extras: the velocity budget so far and the sensed
@@ -30,25 +21,19 @@ std::string format_trajectory_row(const TrajectoryRow& row, std::string_view sta
   fmt::memory_buffer line;
   // Stage ids match [a-z][a-z0-9_]*, so the column never needs CSV quoting.
   line.append(stage_id);
-  const StateRecord& s = row.state;
-  append_number(line, s.time_s);
-  append_number(line, s.speed_m_s / 1000.0);
-  append_number(line, s.flight_path_angle_rad);
-  append_number(line, s.altitude_m / 1000.0);
-  append_number(line, s.range_m / 1000.0);
-  append_number(line, s.mass_kg);
-  append_number(line, row.alpha_rad);
-  append_number(line, row.thrust_n);
-  append_number(line, row.drag_n);
-  append_number(line, row.lift_n);
-  append_number(line, row.mach);
-  append_number(line, row.dynamic_pressure_pa);
-  append_number(line, row.ideal_delta_v_m_s / 1000.0);
-  append_number(line, row.gravity_loss_m_s / 1000.0);
-  append_number(line, row.drag_loss_m_s / 1000.0);
-  append_number(line, row.steering_loss_m_s / 1000.0);
-  append_number(line, row.back_pressure_loss_m_s / 1000.0);
-  append_number(line, row.acceleration_g);
+  append_csv_state(line, row.state);
+  append_csv_number(line, row.alpha_rad);
+  append_csv_number(line, row.thrust_n);
+  append_csv_number(line, row.drag_n);
+  append_csv_number(line, row.lift_n);
+  append_csv_number(line, row.mach);
+  append_csv_number(line, row.dynamic_pressure_pa);
+  append_csv_number(line, row.ideal_delta_v_m_s / 1000.0);
+  append_csv_number(line, row.gravity_loss_m_s / 1000.0);
+  append_csv_number(line, row.drag_loss_m_s / 1000.0);
+  append_csv_number(line, row.steering_loss_m_s / 1000.0);
+  append_csv_number(line, row.back_pressure_loss_m_s / 1000.0);
+  append_csv_number(line, row.acceleration_g);
   return fmt::to_string(line);
 }
 

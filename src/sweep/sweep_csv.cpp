@@ -1,19 +1,12 @@
 #include "sweep/sweep_csv.h"
 
-#include <cmath>
 #include <iterator>
 
 #include <fmt/format.h>
 
+#include "output/csv_number.h"
+
 namespace ascent::sweep {
-namespace {
-
-void append_number(std::string& out, double number) {
-  out.push_back(',');
-  if (std::isfinite(number)) fmt::format_to(std::back_inserter(out), "{}", number);
-}
-
-}  // namespace
 
 void append_csv_field(std::string& out, std::string_view field) {
   if (field.find_first_of(",\"\r\n") == std::string_view::npos) {
@@ -57,19 +50,12 @@ std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& pl
 void append_sweep_row(std::string& out, std::uint64_t case_number, const std::vector<double>& values,
                       std::size_t target_count, const CaseOutcome& outcome) {
   fmt::format_to(std::back_inserter(out), "{}", case_number);
-  for (double value : values) append_number(out, value);
+  for (double value : values) append_csv_number(out, value);
   out += outcome.ok ? ",ok," : ",failed,";
   append_csv_field(out, outcome.reason);
   if (outcome.ok) {
-    for (double value : outcome.target_values) append_number(out, value);
-    const StateRecord& s = outcome.final;
-    // km and km/s at this boundary, divided as summary.json and trajectory.csv divide.
-    append_number(out, s.time_s);
-    append_number(out, s.speed_m_s / 1000.0);
-    append_number(out, s.flight_path_angle_rad);
-    append_number(out, s.altitude_m / 1000.0);
-    append_number(out, s.range_m / 1000.0);
-    append_number(out, s.mass_kg);
+    for (double value : outcome.target_values) append_csv_number(out, value);
+    append_csv_state(out, outcome.final);
   } else {
     // Every value column empty: the targets', the five final ones and the extra.
     out.append(target_count + 6, ',');
