@@ -32,13 +32,30 @@ ValueCheck compare(std::string what, std::string unit, std::optional<double> got
   return check;
 }
 
-// The six values an ExpectedState may name, with their units and where they sit in a record.
-struct StateField {
+// A value an expect block may name: its key, its SI unit, where it sits in the expected block and
+// in what the solve gives.
+template <class Expected, class Got>
+struct ExpectedField {
   const char* name;
   const char* unit;
-  std::optional<ExpectedValue> ExpectedState::*expected;
-  double StateRecord::*got;
+  std::optional<ExpectedValue> Expected::*expected;
+  double Got::*got;
 };
+
+// Each field the expected block names, against `got` (null: not in the summary, a miss).
+template <class Expected, class Got, std::size_t N>
+void compare_fields(std::vector<ValueCheck>& checks, const std::string& prefix,
+                    const ExpectedField<Expected, Got> (&fields)[N], const Expected& expected, const Got* got) {
+  for (const auto& field : fields) {
+    const std::optional<ExpectedValue>& value = expected.*field.expected;
+    if (!value) continue;
+    checks.push_back(compare(prefix + field.name, field.unit,
+                             got ? std::optional<double>(got->*field.got) : std::nullopt, *value));
+  }
+}
+
+// The six values an ExpectedState may name.
+using StateField = ExpectedField<ExpectedState, StateRecord>;
 constexpr StateField state_fields[] = {
     {"time", "s", &ExpectedState::time, &StateRecord::time_s},
     {"speed", "m/s", &ExpectedState::speed, &StateRecord::speed_m_s},
@@ -50,21 +67,11 @@ constexpr StateField state_fields[] = {
 
 void compare_state(std::vector<ValueCheck>& checks, const std::string& prefix, const ExpectedState& expected,
                    const StateRecord* got) {
-  for (const StateField& field : state_fields) {
-    const std::optional<ExpectedValue>& value = expected.*field.expected;
-    if (!value) continue;
-    checks.push_back(compare(prefix + field.name, field.unit,
-                             got ? std::optional<double>(got->*field.got) : std::nullopt, *value));
-  }
+  compare_fields(checks, prefix, state_fields, expected, got);
 }
 
-// The injection keys expect.injection may name, their SI units and where they sit in an Injection.
-struct InjectionField {
-  const char* name;
-  const char* unit;
-  std::optional<ExpectedValue> ExpectedInjection::*expected;
-  double Injection::*got;
-};
+// The injection keys expect.injection may name.
+using InjectionField = ExpectedField<ExpectedInjection, Injection>;
 constexpr InjectionField injection_fields[] = {
     {"inertial_speed", "m/s", &ExpectedInjection::inertial_speed, &Injection::inertial_speed_m_s},
     {"inertial_flight_path_angle", "rad", &ExpectedInjection::inertial_flight_path_angle,
@@ -81,12 +88,7 @@ constexpr InjectionField injection_fields[] = {
 // Against the summary's `injection`, the first launch azimuth's.
 void compare_injection(std::vector<ValueCheck>& checks, const ExpectedInjection& expected, const Summary& summary) {
   const Injection* got = summary.injections.empty() ? nullptr : &summary.injections.front();
-  for (const InjectionField& field : injection_fields) {
-    const std::optional<ExpectedValue>& value = expected.*field.expected;
-    if (!value) continue;
-    checks.push_back(compare(std::string("injection.") + field.name, field.unit,
-                             got ? std::optional<double>(got->*field.got) : std::nullopt, *value));
-  }
+  compare_fields(checks, "injection.", injection_fields, expected, got);
   if (expected.orbit) {
     ValueCheck check;
     check.what = "injection.orbit";
@@ -197,16 +199,15 @@ std::string describe(const ExpectationResult& result) {
   }
   // Lengths and speeds in km and km/s, as the summary, the report and the missions write them
   // (185.2 km, not 185200 m); the comparison itself was made in SI.
-  const bool per_km = worst.unit == "m" || worst.unit == "m/s";
-  const double divisor = per_km ? 1000.0 : 1.0;
-  const std::string unit = worst.unit.empty() ? "" : " " + (per_km ? "k" + worst.unit : worst.unit);
+  const auto shown = [&](double si) { return in_report_units(worst.unit.c_str(), si).value; };
+  const char* report_unit = in_report_units(worst.unit.c_str(), 0.0).unit;
+  const std::string unit = *report_unit ? std::string(" ") + report_unit : "";
   // Shortest round-trip for got and expected: a miss in the last digits must stay visible.
-  const std::string got =
-      worst.present ? fmt::format("{}{}", worst.got / divisor, unit) : "nothing (not in the summary)";
-  std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", worst.what, got, worst.expected.value / divisor,
-                                 unit, significant(worst.allowed / divisor, 3), unit);
+  const std::string got = worst.present ? fmt::format("{}{}", shown(worst.got), unit) : "nothing (not in the summary)";
+  std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", worst.what, got, shown(worst.expected.value), unit,
+                                 significant(shown(worst.allowed), 3), unit);
   if (worst.present && std::isfinite(worst.got)) {
-    text += fmt::format(" (off by {}{})", significant((worst.got - worst.expected.value) / divisor, 3), unit);
+    text += fmt::format(" (off by {}{})", significant(shown(worst.got - worst.expected.value), 3), unit);
   }
   return text;
 }

@@ -1,5 +1,7 @@
 #include "settings/si_units.h"
 
+#include <string_view>
+
 namespace ascent {
 
 const char* si_unit(StageField field) {
@@ -27,14 +29,11 @@ const char* si_unit(GoalKind goal) {
   return "";
 }
 
-ReportValue in_report_units(GoalKind goal, double si_value) {
-  switch (goal) {
-    case GoalKind::flight_path_angle: return {si_value, "rad"};
-    case GoalKind::altitude:
-    case GoalKind::range: return {si_value / 1000.0, "km"};
-    case GoalKind::speed: return {si_value / 1000.0, "km/s"};
-  }
-  return {si_value, ""};
+ReportValue in_report_units(const char* si_unit, double si_value) {
+  const std::string_view unit = si_unit;
+  if (unit == "m") return {si_value / 1000.0, "km"};
+  if (unit == "m/s") return {si_value / 1000.0, "km/s"};
+  return {si_value, si_unit};
 }
 
 const char* goal_name(GoalKind goal) {
