@@ -34,7 +34,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-from matplotlib.ticker import AutoMinorLocator  # noqa: E402
+
+sys.dont_write_bytecode = True  # importing the helper beside this script leaves no __pycache__
+from figure_style import parse_formats, save, style_axes  # noqa: E402  (scripts/figures/figure_style.py)
 
 COLUMNS = ("perigee_speed_km_s", "apogee_altitude_km", "apogee_altitude_nmi")
 
@@ -93,10 +95,7 @@ def main(argv=None):
     parser.add_argument("--title", default="RALLY 6, Fig. 3 (reproduced by ascent)", help="figure title")
     parser.add_argument("--dpi", type=int, default=150, help="raster resolution; default 150")
     args = parser.parse_args(argv)
-    formats = [f.strip().lower() for f in args.format.split(",") if f.strip()]
-    for f in formats:
-        if f not in ("png", "svg", "pdf"):
-            parser.error(f"--format: '{f}' is not one of png, svg, pdf")
+    formats = parse_formats(parser, args.format)
     if args.csv and args.ascent:
         parser.error("give a CSV or --ascent, not both")
     if args.csv == "-":
@@ -129,11 +128,7 @@ def main(argv=None):
         ax.axvline(speed, color="#777777", linestyle=":", linewidth=1.0, zorder=1)
     ax.set_xlabel("Perigee injection speed (km/s)", fontsize=10)
     ax.set_ylabel("Apogee altitude (nmi)", fontsize=10)
-    ax.xaxis.set_minor_locator(AutoMinorLocator())
-    ax.yaxis.set_minor_locator(AutoMinorLocator())
-    ax.grid(True, which="major", color="#cccccc", linewidth=0.6)
-    ax.grid(True, which="minor", color="#eeeeee", linewidth=0.4)
-    ax.set_axisbelow(True)
+    style_axes(ax, label_size=None)
     ax.legend(fontsize=8, loc="upper left", framealpha=0.95)
     fig.suptitle(args.title, fontsize=12, fontweight="bold")
     ax.set_title("Apogee altitude against perigee injection speed, horizontal injection",
@@ -142,11 +137,8 @@ def main(argv=None):
     out_dir = os.path.dirname(args.out)
     if out_dir:
         os.makedirs(out_dir, exist_ok=True)
-    for ext in formats:
-        path = f"{args.out}.{ext}"
-        fig.savefig(path, dpi=args.dpi, format=ext, metadata={"Date": None} if ext == "svg" else None)
+    for path in save(fig, args.out, formats, args.dpi):
         print(f"fig3: wrote {path}")
-    plt.close(fig)
     return 0
 
 

@@ -52,7 +52,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-from matplotlib.ticker import AutoMinorLocator  # noqa: E402
+
+sys.dont_write_bytecode = True  # importing the helper beside this script leaves no __pycache__
+from figure_style import parse_formats, save, style_axes  # noqa: E402  (scripts/figures/figure_style.py)
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEFAULT_MISSIONS = ["missions/rally6/problem-1.yaml", "missions/rally6/problem-2.yaml",
@@ -165,15 +167,6 @@ def interpolate_quadratic(points, altitude):
         coeffs
 
 
-def style_axes(ax):
-    ax.xaxis.set_minor_locator(AutoMinorLocator())
-    ax.yaxis.set_minor_locator(AutoMinorLocator())
-    ax.grid(True, which="major", color="#cccccc", linewidth=0.6)
-    ax.grid(True, which="minor", color="#eeeeee", linewidth=0.4)
-    ax.set_axisbelow(True)
-    ax.tick_params(labelsize=9)
-
-
 def draw(runs, altitude, v_lin, v_quad, coeffs, prefix, formats, dpi, title):
     fig, ax = plt.subplots(figsize=(8.5, 6.2))
     speeds = [r["speed"] for r in runs]
@@ -231,13 +224,7 @@ def draw(runs, altitude, v_lin, v_quad, coeffs, prefix, formats, dpi, title):
     ax.set_title("Altitude vs. speed at orbit injection (\u03c8 = 0), the example rocket, "
                  "stationary Earth", fontsize=9, color="#333333")
     fig.tight_layout()
-    written = []
-    for ext in formats:
-        path = f"{prefix}.{ext}"
-        fig.savefig(path, dpi=dpi, format=ext, metadata={"Date": None} if ext == "svg" else None)
-        written.append(path)
-    plt.close(fig)
-    return written
+    return save(fig, prefix, formats, dpi)
 
 
 def main(argv=None):
@@ -263,10 +250,7 @@ def main(argv=None):
     parser.add_argument("--dpi", type=int, default=150, help="raster resolution; default 150")
     args = parser.parse_args(argv)
 
-    formats = [f.strip().lower() for f in args.format.split(",") if f.strip()]
-    for f in formats:
-        if f not in ("png", "svg", "pdf"):
-            parser.error(f"--format: '{f}' is not one of png, svg, pdf")
+    formats = parse_formats(parser, args.format)
     inputs = args.inputs
     if not inputs:
         if not args.ascent:

@@ -36,7 +36,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-from matplotlib.ticker import AutoMinorLocator, MultipleLocator  # noqa: E402
+from matplotlib.ticker import MultipleLocator  # noqa: E402
+
+sys.dont_write_bytecode = True  # importing the helper beside this script leaves no __pycache__
+from figure_style import parse_formats, save, style_axes  # noqa: E402  (scripts/figures/figure_style.py)
 
 COLUMNS = ("launch_azimuth_deg", "inertial_speed_km_s", "inertial_azimuth_deg", "inclination_deg",
            "perigee_altitude_km", "orbit")
@@ -86,25 +89,6 @@ def bands(rows, test):
     if start is not None:
         out.append((start["launch_azimuth_deg"], last["launch_azimuth_deg"]))
     return out
-
-
-def style_axes(ax):
-    ax.xaxis.set_minor_locator(AutoMinorLocator())
-    ax.yaxis.set_minor_locator(AutoMinorLocator())
-    ax.grid(True, which="major", color="#cccccc", linewidth=0.6)
-    ax.grid(True, which="minor", color="#eeeeee", linewidth=0.4)
-    ax.set_axisbelow(True)
-    ax.tick_params(labelsize=9)
-
-
-def save(fig, prefix, formats, dpi):
-    written = []
-    for ext in formats:
-        path = f"{prefix}.{ext}"
-        fig.savefig(path, dpi=dpi, format=ext, metadata={"Date": None} if ext == "svg" else None)
-        written.append(path)
-    plt.close(fig)
-    return written
 
 
 def shade(ax, low_perigee, suborbital, perigee_km):
@@ -183,10 +167,7 @@ def main(argv=None):
     parser.add_argument("--title", default="RALLY 6 (reproduced by ascent)", help="figure title prefix")
     parser.add_argument("--dpi", type=int, default=150, help="raster resolution; default 150")
     args = parser.parse_args(argv)
-    formats = [f.strip().lower() for f in args.format.split(",") if f.strip()]
-    for f in formats:
-        if f not in ("png", "svg", "pdf"):
-            parser.error(f"--format: '{f}' is not one of png, svg, pdf")
+    formats = parse_formats(parser, args.format)
 
     rows = sorted(read_table(args.table), key=lambda r: r["launch_azimuth_deg"])
     # Within a micrometre: the perigee of the rows that keep the injection point is the injection
