@@ -1,5 +1,6 @@
 #include "loader/walk.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -111,11 +112,12 @@ class Walker {
     return at.source->place(mark);
   }
 
+  // The plain scalar that starts at `pos`, resolved as every scalar is (yaml_scalar.h): a null
+  // spelled out, or nothing there.
   static bool written_null_at(const std::string& text, std::size_t pos) {
-    for (const char* word : {"~", "null", "Null", "NULL"}) {
-      if (text.compare(pos, std::char_traits<char>::length(word), word) == 0) return true;
-    }
-    return false;
+    const std::size_t end = std::min(text.find_first_of(" \t\r\n,]}#", pos), text.size());
+    const std::string token = text.substr(pos, end - pos);
+    return !token.empty() && resolve_scalar(token, true).type == Scalar::Type::null_value;
   }
 
   // yaml-cpp reports "?" for plain scalars and untagged collections, "!" for quoted and block
