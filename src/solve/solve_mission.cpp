@@ -1,6 +1,7 @@
 #include "solve/solve_mission.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -150,12 +151,11 @@ std::string derive_again_for_durations(const MissionSettings& mission, const Tar
   bool duration = false;
   for (const TargetVariable& v : target.vary) duration = duration || v.parameter.field == StageField::duration;
   if (!duration) return "";
-  DerivedVehicle derived = derive_vehicle(with_motion_durations(*mission.vehicle, stages), stages);
-  if (derived.problem) {
-    const VehicleProblem& p = *derived.problem;
-    return fmt::format("{}.{}: {}", stages[p.motion_index].id, p.key, p.found);
+  try {
+    derive_stages(with_motion_durations(*mission.vehicle, stages), stages);
+  } catch (const std::invalid_argument& problem) {
+    return problem.what();
   }
-  stages = std::move(derived.stages);
   return "";
 }
 

@@ -170,16 +170,19 @@ DerivedVehicle derive_vehicle(const VehicleSettings& vehicle, const std::vector<
   return Derivation(vehicle, motion_stages).run();
 }
 
-void derive_stages(MissionSettings& mission) {
-  if (!mission.vehicle) return;
-  DerivedVehicle derived = derive_vehicle(*mission.vehicle, mission.stages);
+void derive_stages(const VehicleSettings& vehicle, std::vector<StageSettings>& stages) {
+  DerivedVehicle derived = derive_vehicle(vehicle, stages);
   if (derived.problem) {
     const VehicleProblem& p = *derived.problem;
-    const std::string where = p.vehicle_index ? "vehicle." + mission.vehicle->stages[*p.vehicle_index].id
-                                              : mission.stages[p.motion_index].id;
+    const std::string where =
+        p.vehicle_index ? "vehicle." + vehicle.stages[*p.vehicle_index].id : stages[p.motion_index].id;
     throw std::invalid_argument(fmt::format("{}.{}: {}; expected {}", where, p.key, p.found, p.expected));
   }
-  mission.stages = std::move(derived.stages);
+  stages = std::move(derived.stages);
+}
+
+void derive_stages(MissionSettings& mission) {
+  if (mission.vehicle) derive_stages(*mission.vehicle, mission.stages);
 }
 
 bool derived_from_vehicle(StageField field) {

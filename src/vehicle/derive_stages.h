@@ -63,9 +63,12 @@ bool derived_from_vehicle(StageField field);
 // leaves into the later stages' masses.
 VehicleSettings with_motion_durations(VehicleSettings vehicle, const std::vector<StageSettings>& stages);
 
-// mission.stages re-derived from mission.vehicle, if it has one. Throws std::invalid_argument
-// with the problem when they cannot be (the loader rejects such missions, so only a change made
-// after loading can cause it).
+// `stages` re-derived from `vehicle`. Throws std::invalid_argument with the problem
+// ("burn1.duration: ...; expected ...") when they cannot be (the loader rejects such missions, so
+// only a change made after loading can cause it); `stages` is then unchanged.
+void derive_stages(const VehicleSettings& vehicle, std::vector<StageSettings>& stages);
+
+// mission.stages re-derived from mission.vehicle, if it has one; throws as above.
 void derive_stages(MissionSettings& mission);
 
 }  // namespace ascent
