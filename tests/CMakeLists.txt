@@ -7,6 +7,7 @@ foreach(area unit regression)
   if(area_sources)
     add_executable(ascent_${area}_tests ${area_sources})
     target_link_libraries(ascent_${area}_tests PRIVATE ascent_core GTest::gtest_main)
+    target_include_directories(ascent_${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(ascent_${area}_tests PRIVATE
       ASCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       ASCENT_BINARY="$<TARGET_FILE:ascent>")

@@ -51,6 +51,7 @@
 #include "flight/fly.h"
 #include "loader/load_mission.h"
 #include "study/study_tables.h"
+#include "least_squares.h"  // tests/support
 
 namespace ascent {
 namespace {
@@ -71,17 +72,7 @@ const StudyRow& row(const MissionStudy& s, const std::string& label) {
   throw std::logic_error("no study row " + label);
 }
 
-double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sx += x[i];
-    sy += y[i];
-    sxx += x[i] * x[i];
-    sxy += x[i] * y[i];
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
+using ascent::testing::fitted_slope;
 
 class Study : public ::testing::TestWithParam<int> {};
 

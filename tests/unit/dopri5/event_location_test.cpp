@@ -34,6 +34,7 @@
 #include "physics/atmosphere.h"
 #include "physics/equations_of_motion.h"
 #include "test_problems.h"
+#include "least_squares.h"  // tests/support
 
 namespace {
 
@@ -213,19 +214,7 @@ double jump_error_fixed(int n, bool with_events, double t_end) {
   return dopri5_test::max_abs_diff(r.x, dopri5_test::jump_exact(t_end));
 }
 
-double fitted_order(const std::vector<int>& n, const std::vector<double>& err) {
-  // Least-squares slope of -log(err) against log(N): the observed order.
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double m = static_cast<double>(n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const double x = std::log(static_cast<double>(n[i])), y = -std::log(err[i]);
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-  }
-  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
-}
+using ascent::testing::fitted_order;
 
 TEST(Dopri5EventTest, DiscontinuousRhsKeepsFifthOrderWithEventsAndDropsToFirstWithout) {
   const double t_end = 10.0;  // four crossings

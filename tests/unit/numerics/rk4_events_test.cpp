@@ -29,6 +29,7 @@
 #include "../dopri5/test_problems.h"
 #include "integrate/rk4.h"
 #include "integrate/rk4_events.h"
+#include "least_squares.h"  // tests/support
 
 namespace dopri5_test {
 template <std::size_t N>
@@ -93,18 +94,7 @@ int count_straddles(const std::vector<std::pair<double, double>>& steps, const s
   return n;
 }
 
-double fitted_order(const std::vector<int>& n, const std::vector<double>& err) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double m = static_cast<double>(n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const double x = std::log(static_cast<double>(n[i])), y = -std::log(err[i]);
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-  }
-  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
-}
+using ascent::testing::fitted_order;
 
 TEST(Rk4EventsTest, WithoutEventsItIsRk4StepBitForBit) {
   // h = 0.25: the step the stepper takes, (j + 1) h - j h, is h exactly (as for the report's
