@@ -14,8 +14,10 @@ section lies between `<!-- section:NAME -->` and `<!-- /section:NAME -->` and is
   output-study   stdout of `ascent study --repeats 0` (the convergence tables, markdown, no times)
 
 A change to the solver's numbers, the text report or the shipped missions shows up here, and
-the README is regenerated with --write. Exits 77 (skipped) when /usr/bin/python3 has no
-matplotlib, which fig7.py needs.
+the README is regenerated with --write. `--sections output-fig7` (or any names) renders only
+those; a run that includes output-fig7 exits 77 (skipped) when /usr/bin/python3 has no
+matplotlib, which fig7.py needs, and the others need nothing but the binary, so the test suite
+checks them apart (docs.readme_outputs and docs.readme_outputs_fig7) and only the one skips.
 """
 
 import argparse
@@ -48,21 +50,37 @@ def fenced(text):
     return "```text\n" + text + ("" if text.endswith("\n") else "\n") + "```\n"
 
 
-def sections(ascent, work):
-    solve = run([ascent, "solve", FIG7_MISSIONS[0], "--out", os.path.join(work, "p1")])
+def render_solve(ascent, work):
+    return fenced(run([ascent, "solve", FIG7_MISSIONS[0], "--out", os.path.join(work, "p1")]))
+
+
+def render_fig7(ascent, work):
     fig7 = run([PYTHON, "scripts/figures/fig7.py", "--ascent", ascent, *FIG7_MISSIONS,
                 "--out", os.path.join(work, "fig7"), "--format", "png"])
     # fig7.py ends with the paths it wrote, which are this run's temporary ones.
-    fig7 = "".join(line for line in fig7.splitlines(keepends=True)
-                   if not line.startswith("fig7: wrote "))
-    check = run([ascent, "check", "missions/"])
-    study = run([ascent, "study", "--repeats", "0"])
-    return {
-        "output-solve": (fenced(solve), f"`ascent solve {FIG7_MISSIONS[0]}`"),
-        "output-fig7": (fenced(fig7), "`scripts/figures/fig7.py`"),
-        "output-check": (fenced(check), "`ascent check missions/`"),
-        "output-study": (study, "`ascent study --repeats 0`"),
-    }
+    return fenced("".join(line for line in fig7.splitlines(keepends=True)
+                          if not line.startswith("fig7: wrote ")))
+
+
+def render_check(ascent, _work):
+    return fenced(run([ascent, "check", "missions/"]))
+
+
+def render_study(ascent, _work):
+    return run([ascent, "study", "--repeats", "0"])
+
+
+# name: (renderer, where it comes from)
+SECTIONS = {
+    "output-solve": (render_solve, f"`ascent solve {FIG7_MISSIONS[0]}`"),
+    "output-fig7": (render_fig7, "`scripts/figures/fig7.py`"),
+    "output-check": (render_check, "`ascent check missions/`"),
+    "output-study": (render_study, "`ascent study --repeats 0`"),
+}
+
+
+def sections(ascent, work, names):
+    return {name: (SECTIONS[name][0](ascent, work), SECTIONS[name][1]) for name in names}
 
 
 def main(argv=None):
@@ -72,13 +90,15 @@ def main(argv=None):
     mode.add_argument("--write", action="store_true", help="update the README's sections")
     mode.add_argument("--check", action="store_true", help="fail when a README section differs")
     parser.add_argument("--readme", default=os.path.join(REPO, "README.md"))
+    parser.add_argument("--sections", nargs="+", choices=list(SECTIONS), default=list(SECTIONS),
+                        metavar="NAME", help=f"only these ({', '.join(SECTIONS)}; default all)")
     args = parser.parse_args(argv)
 
-    if subprocess.run([PYTHON, "-c", "import matplotlib"], capture_output=True).returncode:
+    if "output-fig7" in args.sections and subprocess.run([PYTHON, "-c", "import matplotlib"], capture_output=True).returncode:
         print(f"SKIP: {PYTHON} has no matplotlib (apt-get install python3-matplotlib)")
         return 77
     with tempfile.TemporaryDirectory(prefix="ascent-readme-") as work:
-        rendered = sections(os.path.abspath(args.ascent), work)
+        rendered = sections(os.path.abspath(args.ascent), work, args.sections)
     if not (args.write or args.check):
         for name, (text, _) in rendered.items():
             sys.stdout.write(f"<!-- section:{name} -->\n{text}<!-- /section:{name} -->\n")

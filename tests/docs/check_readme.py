@@ -29,7 +29,7 @@ import sys
 import tempfile
 
 FIRST_SCREEN = [
-    "bash scripts/setup.sh && build/ascent solve missions/rally6/problem-1.yaml",
+    "bash scripts/setup.sh --target ascent && build/ascent solve missions/rally6/problem-1.yaml",
     "bash scripts/setup.sh && ctest --test-dir build --output-on-failure -j2",
 ]
 TEAM_SECTIONS = ["sweeps", "failures", "injection", "accuracy", "performance"]

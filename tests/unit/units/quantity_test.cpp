@@ -9,6 +9,8 @@
 // costs one more rounding (the product of two doubles), so it is compared within 1 ulp of the
 // exact value, written as a decimal literal.
 #include <clocale>
+#include <cstdlib>
+#include <filesystem>
 #include <cmath>
 #include <limits>
 #include <regex>
@@ -150,21 +152,46 @@ TEST(Quantity, ExpectedTextListsTheUnits) {
   EXPECT_EQ(expected_text(Kind::dimensionless), "a number");
 }
 
+// A decimal-comma locale to switch to: an installed one, or else one compiled with glibc's
+// localedef from Debian's `locales` data into a folder of the test's own, which setlocale finds
+// through LOCPATH (glibc reads it at every call). Empty when neither can be had.
+// `built` is the folder made for it (to remove afterwards), empty for an installed locale.
+std::string decimal_comma_locale(std::string& built) {
+  for (const char* name : {"de_DE.UTF-8", "fr_FR.UTF-8", "de_DE", "ru_RU.UTF-8"}) {
+    if (std::setlocale(LC_NUMERIC, name) != nullptr) return name;
+  }
+  char folder[] = "/tmp/ascent-locale-XXXXXX";
+  if (mkdtemp(folder) == nullptr) return "";
+  built = folder;
+  const std::string command =
+      std::string("localedef -i de_DE -f UTF-8 ") + folder + "/de_DE.UTF-8 >/dev/null 2>&1";
+  if (std::system(command.c_str()) != 0) return "";
+  setenv("LOCPATH", folder, 1);
+  return std::setlocale(LC_NUMERIC, "de_DE.UTF-8") != nullptr ? "de_DE.UTF-8" : "";
+}
+
 TEST(Quantity, ParsingIgnoresTheLocale) {
-  // A decimal-comma locale must not turn "1.5" into 1 (strtod would). Whichever of these exists.
+  // A decimal-comma locale must not turn "1.5" into 1 (strtod would).
   const char* previous = std::setlocale(LC_ALL, nullptr);
   const std::string saved = previous ? previous : "C";
-  bool switched = false;
-  for (const char* name : {"de_DE.UTF-8", "fr_FR.UTF-8", "de_DE", "ru_RU.UTF-8"}) {
-    if (std::setlocale(LC_ALL, name) != nullptr) {
-      switched = true;
-      break;
+  std::string built;
+  const std::string locale = decimal_comma_locale(built);
+  struct RemoveBuilt {
+    const std::string& folder;
+    ~RemoveBuilt() {
+      if (!folder.empty()) std::filesystem::remove_all(folder);
     }
+  } remove_built{built};
+  if (locale.empty()) {
+    std::setlocale(LC_ALL, saved.c_str());
+    GTEST_SKIP() << "no decimal-comma locale installed and localedef could not build one "
+                    "(Debian's `locales`, which scripts/setup.sh installs)";
   }
+  ASSERT_NE(std::setlocale(LC_ALL, locale.c_str()), nullptr);
+  ASSERT_STREQ(std::localeconv()->decimal_point, ",") << locale << " is not a decimal-comma locale";
   EXPECT_EQ(si("1.5 s"), 1.5);
   EXPECT_EQ(parse_decimal("2.25"), 2.25);
   std::setlocale(LC_ALL, saved.c_str());
-  if (!switched) GTEST_SKIP() << "no decimal-comma locale installed; checked under " << saved << " only";
 }
 
 // The schema's pattern and the loader's reader accept the same strings (the schema cannot see
