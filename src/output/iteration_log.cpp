@@ -12,6 +12,7 @@ std::string format_newton_trial_line(const TrialEvent& trial, const std::string&
   std::string values, residuals;
   for (double v : trial.values) values += fmt::format("{}{:.10g}", values.empty() ? "" : ", ", v);
   for (double r : trial.residuals) residuals += fmt::format("{}{:.10g}", residuals.empty() ? "" : ", ", r);
+  if (!trial.failure.empty()) return fmt::format("{}  trial {}: values [{}] failed: {}", target, trial.index, values, trial.failure);
   return fmt::format("{}  trial {}: values [{}], residuals [{}]", target, trial.index, values, residuals);
 }
 
@@ -24,6 +25,11 @@ std::vector<std::string> format_trial_lines(const TrialEvent& trial, const std::
   const double value = trial.values.front();
   const double residual = trial.residuals.front();
   const bool has_next = std::isfinite(trial.next_value);
+  if (!trial.failure.empty()) {
+    std::string line = fmt::format("{}  trial {}: value {:.10g} failed: {}", target, trial.index, value, trial.failure);
+    if (has_next) line += fmt::format("; stepping back to {:.10g}, halfway to the best trial so far", trial.next_value);
+    return {line};
+  }
   std::vector<std::string> lines;
   // Ten significant digits, the listing's precision; summary.json keeps every digit.
   if (trial.index <= 2 || !has_next) {

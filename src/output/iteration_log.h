@@ -8,6 +8,9 @@
 //   targets.1 burn1.tilt.amplitude  XN EQ. -0.0080612, YO EQ. 0.0213
 //   ...
 //   targets.1 burn1.tilt.amplitude  trial 7: value -0.0080681, residual 1.5e-07
+// A trial that failed says why, and where the solver steps back to (solve/secant.h):
+//   targets.1 burn1.tilt.amplitude  trial 2: value -0.005 failed: flight failed in stage coast2 at
+//     t = 238 s: ground impact (...); stepping back to -0.003, halfway to the best trial so far
 #pragma once
 
 #include <string>

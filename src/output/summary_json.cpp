@@ -59,6 +59,10 @@ void write_target(JsonWriter& out, const TargetResult& target, const TargetSetti
     write_numbers(out, iterate.values, target.several);
     out.key("residual");
     write_numbers(out, iterate.residuals, target.several);
+    if (iterate.failure) {  // a trial the solver stepped back from, or the one it stopped at
+      out.key("failure").value(termination_name(*iterate.failure));
+      out.key("reason").value(iterate.failure_reason);
+    }
     out.end_object();
   }
   out.end_array();

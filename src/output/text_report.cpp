@@ -54,7 +54,14 @@ void append_target(std::string& out, std::size_t index, const TargetResult& resu
     const TargetIterate& iterate = result.iterations[k];
     std::vector<std::string> cells = {fmt::format("{}", k + 1)};
     for (double v : iterate.values) cells.push_back(fmt::format("{}", v));
-    for (double r : iterate.residuals) cells.push_back(fmt::format("{}", r));
+    for (std::size_t i = 0; i < iterate.residuals.size(); ++i) {
+      // A failed trial has no residual: its first residual column says why (summary.json has the sentence).
+      if (iterate.failure) {
+        cells.push_back(i == 0 ? fmt::format("failed: {}", termination_name(*iterate.failure)) : "");
+      } else {
+        cells.push_back(fmt::format("{}", iterate.residuals[i]));
+      }
+    }
     iterates.add_row(std::move(cells));
   }
   out += iterates.render("  ");

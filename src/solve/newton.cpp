@@ -37,4 +37,22 @@ bool solve_linear_system(std::vector<std::vector<double>> a, std::vector<double>
   return true;
 }
 
+void broyden_update(std::vector<std::vector<double>>& jacobian, const std::vector<double>& dx,
+                    const std::vector<double>& df, const std::vector<double>& scale) {
+  const std::size_t n = dx.size();
+  std::vector<double> weighted(n);  // D^-2 dx
+  double denominator = 0.0;         // dx^T D^-2 dx
+  for (std::size_t j = 0; j < n; ++j) {
+    weighted[j] = dx[j] / (scale[j] * scale[j]);
+    denominator += dx[j] * weighted[j];
+  }
+  if (!(denominator > 0.0)) return;  // no step: nothing learned
+  for (std::size_t i = 0; i < n; ++i) {
+    double predicted = 0.0;
+    for (std::size_t j = 0; j < n; ++j) predicted += jacobian[i][j] * dx[j];
+    const double miss = (df[i] - predicted) / denominator;
+    for (std::size_t j = 0; j < n; ++j) jacobian[i][j] += miss * weighted[j];
+  }
+}
+
 }  // namespace ascent

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -107,6 +108,12 @@ LossBudget loss_budget(const std::vector<StageSettings>& stages, const LossInteg
   return budget;
 }
 
+// "ground impact (altitude -1.97 km, speed 1.84 km/s)": what stopped a flight, and the state there.
+std::string what_happened(const FlightOutcome& outcome) {
+  return fmt::format("{} (altitude {:.6g} km, speed {:.6g} km/s)", failure_words(outcome.termination),
+                     outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0);
+}
+
 // Marks the summary failed by a flight that stopped early. The stage and the time go into their
 // own fields (the messages put them first); the reason says what happened and, in `context`,
 // which flight it was.
@@ -115,8 +122,7 @@ void fail_flight(Summary& summary, const MissionSettings& mission, const FlightO
   summary.termination = outcome.termination;
   summary.failed_stage = mission.stages[outcome.stage_index].id;
   summary.failed_time_s = outcome.time_s;
-  summary.reason = fmt::format("{} (altitude {:.6g} km, speed {:.6g} km/s){}", failure_words(outcome.termination),
-                               outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0, context);
+  summary.reason = what_happened(outcome) + context;
 }
 
 // "v1: r1, v2: r2, ...", every trial of a failed target for its message; a long list keeps the two
@@ -159,6 +165,14 @@ std::string derive_again_for_durations(const MissionSettings& mission, const Tar
   return "";
 }
 
+// "flight failed in stage coast1 at t = 560 s: ground impact (altitude -1.97 km, speed 1.84 km/s)":
+// one failed trial, as its iterate in summary.json and its line in the live log say it.
+// The stage and time come first, as failure_description() puts them for a failed solve.
+std::string trial_failure_text(const MissionSettings& mission, const FlightOutcome& outcome) {
+  return fmt::format("flight failed in stage {} at t = {:.6g} s: {}", mission.stages[outcome.stage_index].id,
+                     outcome.time_s, what_happened(outcome));
+}
+
 // Solves one target by the secant method; on success writes the converged value into `stages`.
 bool solve_target(const MissionSettings& mission, std::size_t target_index, const StoredState& stored,
                   std::vector<StageSettings>& stages, const SolveObservers& observers, Summary& summary) {
@@ -172,6 +186,8 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
   std::optional<FlightOutcome> failed_flight;
   std::string out_of_range;
   double out_of_range_value = 0.0;
+  // One per trial flown, in the order of the secant's iterations: why it failed, if it did.
+  std::vector<std::pair<std::optional<Termination>, std::string>> failures;
   auto trial = [&](double value, double& residual) {
     StageSettings& varied = trial_stages[variable.parameter.stage_index];
     set_stage_parameter(varied, variable.parameter.field, value);
@@ -179,6 +195,9 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
     if (out_of_range.empty()) out_of_range = derive_again_for_durations(mission, target, trial_stages);
     if (!out_of_range.empty()) {
       out_of_range_value = value;
+      failed_flight.reset();
+      failures.emplace_back(Termination::parameter_out_of_range,
+                            fmt::format("trial value {} is out of range: {}", value, out_of_range));
       return false;
     }
     const FlightPlan plan = make_flight_plan(mission, trial_stages);
@@ -186,47 +205,58 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
         fly_stages(plan, stored.stage_index, target.at_stage_index, stored.state, NoFlightObserver{});
     if (outcome.termination != Termination::ok) {
       failed_flight = outcome;
+      failures.emplace_back(outcome.termination, trial_failure_text(mission, outcome));
       return false;
     }
+    failures.emplace_back();
     residual = goal_quantity(goal.kind, outcome.state) - goal.value;
     return true;
   };
   std::size_t trial_count = 0;
+  // The secant shows each trial right after flying it: the failure recorded last is its own.
   auto on_trial = [&](double value, double residual, double next_value) {
-    if (observers.on_trial) observers.on_trial({target_index, ++trial_count, {value}, {residual}, next_value});
+    if (observers.on_trial) {
+      observers.on_trial({target_index, ++trial_count, {value}, {residual}, next_value, failures.back().second});
+    }
   };
 
-  const SecantSettings secant{variable.start, target.second_guess, variable.tolerance, target.max_iterations};
+  SecantSettings secant{variable.start, target.second_guess, variable.tolerance, target.max_iterations};
+  secant.goal_tolerance = goal.tolerance;
   const SecantResult solved = secant_solve(secant, trial, on_trial);
-  for (const Iterate& it : solved.iterations) result.iterations.push_back({{it.value}, {it.residual}});
+  for (std::size_t k = 0; k < solved.iterations.size(); ++k) {
+    const Iterate& it = solved.iterations[k];
+    result.iterations.push_back({{it.value}, {it.residual}, failures[k].first, failures[k].second});
+  }
   const double value = solved.iterations.back().value;
   const double residual = solved.iterations.back().residual;
   result.values = {value};
   result.residuals = {residual};
+  const std::string stepped_back =
+      solved.step_backs == 0 ? "" : fmt::format(" (after {} steps back from failed trials)", solved.step_backs);
 
   switch (solved.status) {
     case SecantStatus::converged: break;
     case SecantStatus::trial_failed:
       if (failed_flight) {
         fail_flight(summary, mission, *failed_flight,
-                    fmt::format(" in trial {} of target {} ({} = {})", trial_count, target_index + 1, variable.path,
-                                value));
+                    fmt::format(" in trial {} of target {} ({} = {}){}", trial_count, target_index + 1, variable.path,
+                                value, stepped_back));
       } else {
         summary.termination = Termination::parameter_out_of_range;
-        summary.reason = fmt::format("trial value {} is out of range: {}", out_of_range_value, out_of_range);
+        summary.reason =
+            fmt::format("trial value {} is out of range: {}{}", out_of_range_value, out_of_range, stepped_back);
       }
       return false;
     case SecantStatus::equal_residuals:
       summary.termination = Termination::equal_residuals;
       summary.reason = fmt::format("the last two trials gave the same residual {} {}: the secant step is "
-                                             "undefined (the goal does not depend on the value here)",
-                                             residual, si_unit(goal.kind));
+                                   "undefined (the goal does not depend on the value here)",
+                                   residual, si_unit(goal.kind));
       return false;
     case SecantStatus::max_iterations:
       summary.termination = Termination::max_iterations;
       summary.reason = fmt::format("no convergence in {} secant updates (last value {}, residual {} {})",
-                                             target.max_iterations, value, residual,
-                                             si_unit(goal.kind));
+                                   target.max_iterations, value, residual, si_unit(goal.kind));
       return false;
     case SecantStatus::runaway_step:
       summary.termination = Termination::runaway_step;
@@ -236,15 +266,17 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
           value, solved.runaway_next, secant_step_bound(secant), si_unit(goal.kind),
           iterates_text(solved.iterations));
       return false;
-  }
-  // The step-size test alone can stop far from the goal: the goal itself must hold.
-  if (!(std::fabs(residual) <= goal.tolerance)) {
-    summary.termination = Termination::goal_missed;
-    summary.reason = fmt::format("the secant step converged at {} but the goal misses by {} {} "
-                                           "(goal_tolerance {} {})",
-                                           value, residual, si_unit(goal.kind),
-                                           goal.tolerance, si_unit(goal.kind));
-    return false;
+    case SecantStatus::goal_missed: {
+      // A small step that did not halve the miss: the goal is out of reach near here.
+      const double before = solved.iterations[solved.iterations.size() - 2].residual;
+      summary.termination = Termination::goal_missed;
+      summary.reason = fmt::format(
+          "the secant step stalled at {}: a step below tolerance ({}) left the goal missing by {} {} (goal_tolerance "
+          "{} {}; the trial before missed by {} {}), so the goal is out of reach here",
+          value, variable.tolerance, residual, si_unit(goal.kind), goal.tolerance, si_unit(goal.kind), before,
+          si_unit(goal.kind));
+      return false;
+    }
   }
   result.converged = true;
   set_stage_parameter(stages[variable.parameter.stage_index], variable.parameter.field, value);
@@ -277,9 +309,12 @@ double scaled_residual(const TargetSettings& target, const TargetIterate& iterat
 }
 
 bool newton_stalled(const TargetSettings& target, const std::vector<TargetIterate>& iterations) {
-  if (iterations.size() <= kStallUpdates) return false;
-  const double before = scaled_residual(target, iterations[iterations.size() - 1 - kStallUpdates]);
-  const double after = scaled_residual(target, iterations.back());
+  std::vector<const TargetIterate*> accepted;  // the failed trials say nothing about the residual
+  for (const TargetIterate& it : iterations)
+    if (!it.failure) accepted.push_back(&it);
+  if (accepted.size() <= kStallUpdates) return false;
+  const double before = scaled_residual(target, *accepted[accepted.size() - 1 - kStallUpdates]);
+  const double after = scaled_residual(target, *accepted.back());
   return !(after < 0.5 * before);
 }
 
@@ -310,9 +345,16 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
   std::optional<FlightOutcome> failed_flight;
   std::string out_of_range;
   std::size_t trial_count = 0;
-  auto report = [&](const std::vector<double>& values, const std::vector<double>& residuals) {
+  // One per trial flown, in order (NewtonIterate::trial counts from 1): why it failed, if it did.
+  std::vector<std::pair<std::optional<Termination>, std::string>> failures;
+  auto report = [&](const std::vector<double>& values, const std::vector<double>& residuals,
+                    std::optional<Termination> failure = std::nullopt, std::string why = "") {
+    failures.emplace_back(failure, why);
     if (observers.on_trial) {
-      observers.on_trial({target_index, ++trial_count, values, residuals, std::numeric_limits<double>::quiet_NaN()});
+      observers.on_trial(
+          {target_index, ++trial_count, values, residuals, std::numeric_limits<double>::quiet_NaN(), why});
+    } else {
+      ++trial_count;
     }
   };
   auto trial = [&](const std::vector<double>& values, std::vector<double>& residuals) {
@@ -327,13 +369,13 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
       const std::string problem = stage_out_of_range(trial_stages[target.vary[j].parameter.stage_index]);
       if (!problem.empty()) {
         out_of_range = fmt::format("trial values ({}) are out of range: {}", values_text(target, values), problem);
-        report(values, no_residuals);
+        report(values, no_residuals, Termination::parameter_out_of_range, out_of_range);
         return false;
       }
     }
     if (const std::string problem = derive_again_for_durations(mission, target, trial_stages); !problem.empty()) {
       out_of_range = fmt::format("trial values ({}) are out of range: {}", values_text(target, values), problem);
-      report(values, no_residuals);
+      report(values, no_residuals, Termination::parameter_out_of_range, out_of_range);
       return false;
     }
     const FlightPlan plan = make_flight_plan(mission, trial_stages);
@@ -341,7 +383,7 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
         fly_stages(plan, stored.stage_index, target.at_stage_index, stored.state, NoFlightObserver{});
     if (outcome.termination != Termination::ok) {
       failed_flight = outcome;
-      report(values, no_residuals);
+      report(values, no_residuals, outcome.termination, trial_failure_text(mission, outcome));
       return false;
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -360,7 +402,9 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
   settings.max_iterations = target.max_iterations;
   const NewtonResult solved = newton_solve(settings, trial);
   for (const NewtonIterate& it : solved.iterations) {
-    result.iterations.push_back({it.values, it.residuals.empty() ? no_residuals : it.residuals});
+    const auto& failure = failures[it.trial - 1];
+    result.iterations.push_back(
+        {it.values, it.residuals.empty() ? no_residuals : it.residuals, failure.first, failure.second});
   }
   result.values = result.iterations.back().values;
   result.residuals = result.iterations.back().residuals;
@@ -401,18 +445,15 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
       summary.reason = fmt::format("no convergence in {} Newton updates (last {}; residuals {})", target.max_iterations,
                                    values_text(target, result.values), residuals_text(target, result.residuals));
       return false;
-  }
-  // The steps fell below tolerance; the goals themselves must hold. When they do not, the
-  // iteration has stalled where the residual is smallest: no values reach these goals.
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::fabs(result.residuals[i]) <= target.goals[i].tolerance) continue;
-    summary.termination = Termination::goal_missed;
-    summary.reason = fmt::format(
-        "Newton's steps fell below tolerance at {} but the goals miss (residuals {}; goal_tolerance of {} {} {}): "
-        "the step tolerance is too coarse for these goals, or the goals are unreachable with these values",
-        values_text(target, result.values), residuals_text(target, result.residuals), goal_name(target.goals[i].kind),
-        target.goals[i].tolerance, si_unit(target.goals[i].kind));
-    return false;
+    case NewtonStatus::goal_missed:
+      // A small step from a Jacobian rebuilt by differences that did not halve the miss: stalled
+      // where the residual is smallest, not at a root.
+      summary.termination = Termination::goal_missed;
+      summary.reason = fmt::format(
+          "Newton's steps stalled at {}: a step below tolerance left the goals missing (residuals {}) and did not "
+          "halve the miss, so the goals are out of reach with these values from here",
+          values_text(target, result.values), residuals_text(target, result.residuals));
+      return false;
   }
   result.converged = true;
   for (std::size_t j = 0; j < n; ++j) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "settings/mission_settings.h"
@@ -37,7 +38,9 @@ struct TrialEvent {
   std::size_t index = 0;
   std::vector<double> values;     // one per `vary` path
   std::vector<double> residuals;  // one per goal; NaN where the trial failed
-  double next_value = 0.0;  // the secant's next iterate; NaN for the two guesses and for Newton
+  double next_value = 0.0;  // the secant's next iterate (after a failed trial, the step back); NaN
+                            // for the two guesses, the last trial and Newton
+  std::string failure;      // what made the trial fail, where; empty when it flew
 };
 
 struct SolveObservers {

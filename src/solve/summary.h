@@ -50,6 +50,10 @@ struct TargetIterate {
   std::vector<double> values;     // SI, in the order of `vary`
   std::vector<double> residuals;  // goal quantity minus goal value, SI, in the order of the goals;
                                   // NaN where the trial failed
+  // A trial that failed: why (never ok), and the sentence that says what happened where. The
+  // solver stepped back from it, or, the last trial of a failed target, stopped there.
+  std::optional<Termination> failure;
+  std::string failure_reason;
 };
 
 struct TargetResult {
@@ -58,8 +62,9 @@ struct TargetResult {
   std::vector<double> values;      // the last iterate, flown once more
   bool converged = false;
   std::vector<double> residuals;   // of `values`, in the order of the target's goals
-  // The secant method: every trial flown, the two guesses first. Newton's method: the accepted
-  // iterates, the start first (the Jacobian's and the line search's trials are in the live log).
+  // The secant method: every trial flown, the two guesses first, failed ones included. Newton's
+  // method: the accepted iterates, the start first, and every trial that failed where it was flown
+  // (the Jacobian's and the line search's good trials are in the live log only).
   std::vector<TargetIterate> iterations;
 };
 

@@ -61,11 +61,12 @@ case $row in
   ground_impact)
     expect solve "$P1" --set 'coast1.duration=2000 s' --set coast1.intervals=400 ;;
   no_lift_off)
-    expect solve "$P1" --set targets.1.vary=burn1.vacuum_thrust --set 'targets.1.guesses=[665000 lbf, 300000 lbf]' ;;
+    # The first guess: a later trial that cannot lift off is stepped back from (solve/secant.h).
+    expect solve "$P1" --set targets.1.vary=burn1.vacuum_thrust --set 'targets.1.guesses=[300000 lbf, 665000 lbf]' ;;
   non_finite_state)
     expect solve "$P1" --set 'burn1.diameter=1e200 m' ;;
   parameter_out_of_range)
-    expect solve "$P1" --set targets.1.vary=burn2.duration --set 'targets.1.guesses=[150 s, 180 s]' ;;
+    expect solve "$P1" --set targets.1.vary=burn2.duration --set 'targets.1.guesses=[180 s, 150 s]' ;;
   no_convergence)
     expect solve "$P1" --set targets.1.max_iterations=1 ;;
   equal_residuals)
@@ -79,7 +80,8 @@ case $row in
   capability_not_bracketed)
     expect solve missions/vehicle/table6-payload-capability.yaml --set 'capability.bracket=[5000 lb, 8000 lb]' ;;
   goal_missed)
-    expect solve "$P1" --set targets.1.tolerance=0.01 ;;
+    # A goal tolerance below the rounding of psi: the steps reach zero with the goal still missed.
+    expect solve "$P1" --set 'targets.1.goal_tolerance=1e-18 rad' ;;
   check_mismatch)
     sed 's/^    speed: {value: 8.424 km\/s/    speed: {value: 8.5 km\/s/' "$SOURCE_DIR/$P1" >"$SCRATCH/problem-1.yaml"
     grep -q 'value: 8.5 km/s' "$SCRATCH/problem-1.yaml" || fail "could not edit problem-1's expected speed"

@@ -10,8 +10,10 @@
 #   where rho = 0 (Table 1), so the diameter moves no goal and its Jacobian column is exactly 0;
 # - no convergence: max_iterations 1; one update from Run 2's values leaves steps of ~1e-4 rad/s;
 # - unreachable goal: 1000 km at 290 s; the vehicle reaches ~380 km at most with psi = 0, so the
-#   residuals stall (50 updates, the last 10 not halving them): goal_missed;
-# - steps below a coarse tolerance (1e-2 rad/s) while the goals still miss: goal_missed.
+#   residuals stall: goal_missed;
+# - a trial that fails in the line search is kept in summary.json with its failure and reason.
+# Steps below a coarse tolerance (1e-2 rad/s) while the goals still miss no longer fail (they
+# did before issue 15): the iteration goes on until the goals hold.
 # The other two goal kinds converge too, on the fixture with the altitude goal swapped for a
 # range (680 km) or a speed (7.8 km/s): both within 1 m or 1 mm/s, measured in 4 updates.
 source "$(dirname "$0")/lib.sh"
@@ -61,8 +63,12 @@ expect_failure singular singular_jacobian "the Jacobian is singular at burn1.til
   --set 'targets.1.tolerance=[1e-9, 1e-6 m]'
 expect_failure no-convergence max_iterations "no convergence in 1 Newton updates" --set targets.1.max_iterations=1
 expect_failure unreachable goal_missed "the goals look unreachable" --set 'targets.1.altitude=1000 km'
-expect_failure coarse-steps goal_missed "the step tolerance is too coarse for these goals" \
-  --set 'targets.1.tolerance=[1e-2, 1e-2]'
+
+# Regression (issue 15): a coarse step tolerance is not convergence while the goals miss.
+run coarse "$ASCENT" solve "$FIXTURE" --out "$SCRATCH/runs/coarse" --format json --set 'targets.1.tolerance=[1e-2, 1e-2]'
+expect_status coarse 0
+[[ $(json_field "$SCRATCH/runs/coarse/summary.json" 'd["targets"][0]["converged"] and abs(d["final"]["altitude_km"] - 185.2) <= 1e-3 and abs(d["final"]["flight_path_angle_rad"]) <= 1e-6') == True ]] ||
+  fail "coarse: the goals do not hold: $(json_field "$SCRATCH/runs/coarse/summary.json" 'd["final"]')"
 
 # A range goal and a speed goal: psi = 0 with them, met to their default goal tolerances.
 for goal in "range: 680 km|range_km|680" "speed: 7.8 km/s|speed_km_s|7.8"; do

@@ -22,31 +22,16 @@
 #include <cmath>
 #include <vector>
 
+#include "secant_run.h"
 #include "solve/secant.h"
 
 namespace {
 
-using ascent::SecantResult;
 using ascent::SecantSettings;
 using ascent::SecantStatus;
 
-struct Seen {
-  double value, residual, next;
-};
-
-struct SolveRun {
-  SecantResult result;
-  std::vector<Seen> seen;
-};
-
-template <class F>
-SolveRun solve(const SecantSettings& settings, F&& f) {
-  SolveRun run;
-  run.result = ascent::secant_solve(
-      settings, [&](double x, double& y) { return f(x, y); },
-      [&](double x, double y, double next) { run.seen.push_back({x, y, next}); });
-  return run;
-}
+using ascent::testing::solve;
+using ascent::testing::SolveRun;
 
 SecantSettings settings(double g1, double g2, double tol = 2e-6, int max_iterations = 50) {
   SecantSettings s;
@@ -146,31 +131,39 @@ TEST(NumericsSecant, MaxIterationsCountsUpdatesAfterTheTwoGuesses) {
   EXPECT_EQ(none.result.iterations.size(), 2u);
 }
 
-TEST(NumericsSecant, TrialFailureStopsAtTheFailingTrial) {
-  // Fails at x3 = 1.4 (the fourth trial).
+TEST(NumericsSecant, TrialFailureAfterAGoodOneIsSteppedBackFrom) {
+  // Fails at x3 = 1.4 (the fourth trial). The best trial so far is x2 = 4/3 (y = -2/9), so the
+  // fifth is halfway between them, 4/3 + (1.4 - 4/3)/2 = 41/30, and the iteration goes on from
+  // the pair (4/3, 41/30) to sqrt(2). (secant_robust_test.cpp tests the step back itself.)
   auto fails_near_1_4 = [](double x, double& y) {
     if (std::fabs(x - 1.4) < 1e-9) return false;
     y = x * x - 2.0;
     return true;
   };
   const SolveRun run = solve(settings(1.0, 2.0), fails_near_1_4);
-  EXPECT_EQ(run.result.status, SecantStatus::trial_failed);
-  ASSERT_EQ(run.result.iterations.size(), 4u);
-  EXPECT_NEAR(run.result.iterations.back().value, 1.4, 1e-15);  // the computed x3, within an ulp or two of 7/5
-  EXPECT_TRUE(std::isnan(run.result.iterations.back().residual));
-  ASSERT_EQ(run.seen.size(), 4u);
+  EXPECT_EQ(run.result.status, SecantStatus::converged);
+  ASSERT_GE(run.result.iterations.size(), 5u);
+  EXPECT_NEAR(run.result.iterations[3].value, 1.4, 1e-15);  // the computed x3, within an ulp or two of 7/5
+  EXPECT_TRUE(std::isnan(run.result.iterations[3].residual));
+  EXPECT_NEAR(run.result.iterations[4].value, 41.0 / 30.0, 1e-15);
+  // A path other than the hand-worked one: converged when a step fell below EPS = 2e-6, which
+  // leaves an error of the order of EPS^2 (the secant error is ~ f''/(2f') times the last two),
+  // measured 1.05e-13; 1e-11 bounds it.
+  EXPECT_NEAR(run.result.iterations.back().value, std::sqrt(2.0), 1e-11);
+  ASSERT_EQ(run.seen.size(), run.result.iterations.size());
   EXPECT_EQ(run.seen[2].next, run.result.iterations[3].value);
-  EXPECT_TRUE(std::isnan(run.seen[3].next));
+  EXPECT_EQ(run.seen[3].next, run.result.iterations[4].value);  // the failed trial shows its step back
 
-  // The first or the second guess failing.
+  // The first guess failing: nothing good to step back toward, the solve stops there.
   const SolveRun first = solve(settings(1.4, 2.0), fails_near_1_4);
   EXPECT_EQ(first.result.status, SecantStatus::trial_failed);
   EXPECT_EQ(first.result.iterations.size(), 1u);
   EXPECT_EQ(first.seen.size(), 1u);
+  // The second guess failing is stepped back from, toward the first: 2 + (1.4 - 2)/2 = 1.7.
   const SolveRun second = solve(settings(2.0, 1.4), fails_near_1_4);
-  EXPECT_EQ(second.result.status, SecantStatus::trial_failed);
-  EXPECT_EQ(second.result.iterations.size(), 2u);
-  EXPECT_EQ(second.seen.size(), 2u);
+  EXPECT_EQ(second.result.status, SecantStatus::converged);
+  ASSERT_GE(second.result.iterations.size(), 3u);
+  EXPECT_NEAR(second.result.iterations[2].value, 1.7, 1e-15);
 }
 
 }  // namespace

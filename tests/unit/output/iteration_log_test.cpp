@@ -28,11 +28,24 @@ TEST(IterationLog, LaterTrialsAreTheListingsLine) {
 }
 
 TEST(IterationLog, TrialWithoutANextIterateShowsItsValue) {
-  // The converged value flown once more, or a trial whose flight failed (NaN residual).
+  // The converged value flown once more, or a trial that failed without saying why (NaN residual).
   EXPECT_EQ(format_trial_lines({0, 7, {-0.0080681}, {1.5e-7}, none}, "burn1.tilt.amplitude"),
             std::vector<std::string>{"targets.1 burn1.tilt.amplitude  trial 7: value -0.0080681, residual 1.5e-07"});
   EXPECT_EQ(format_trial_lines({0, 4, {-0.02}, {none}, none}, "burn1.tilt.amplitude"),
             std::vector<std::string>{"targets.1 burn1.tilt.amplitude  trial 4: value -0.02, residual nan"});
+}
+
+TEST(IterationLog, FailedTrialSaysWhyAndWhereTheSolverStepsBack) {
+  const std::string why = "flight failed in stage coast2 at t = 238 s: ground impact (altitude -0.5 km, speed 1 km/s)";
+  EXPECT_EQ(format_trial_lines({0, 2, {-0.005}, {none}, -0.003, why}, "burn1.tilt.amplitude"),
+            std::vector<std::string>{"targets.1 burn1.tilt.amplitude  trial 2: value -0.005 failed: " + why +
+                                     "; stepping back to -0.003, halfway to the best trial so far"});
+  // The last failure, after which the solve stops: no step back.
+  EXPECT_EQ(format_trial_lines({0, 12, {-0.0051}, {none}, none, why}, "burn1.tilt.amplitude"),
+            std::vector<std::string>{"targets.1 burn1.tilt.amplitude  trial 12: value -0.0051 failed: " + why});
+  // Newton's method: values, and why.
+  EXPECT_EQ(format_trial_lines({0, 5, {-0.006, -0.007}, {none, none}, none, why}, "[a, b]"),
+            std::vector<std::string>{"targets.1 [a, b]  trial 5: values [-0.006, -0.007] failed: " + why});
 }
 
 }  // namespace

@@ -79,6 +79,18 @@ TEST(TextReport, FailedReportOpensWithTheFailureAndHasNoTable) {
   EXPECT_EQ(lines.back(), "no burnout table: the final flight did not complete");
 }
 
+TEST(TextReport, FailedTrialSaysWhyInItsResidualColumn) {
+  Summary summary = ok_summary();
+  TargetIterate failed{{-0.005}, {std::nan("")}, Termination::ground_impact, "flight failed in stage burn1"};
+  summary.targets.front().iterations.insert(summary.targets.front().iterations.begin() + 1, failed);
+  const std::vector<std::string> lines = lines_of(text_report(summary, mission_with_one_target()));
+  const auto row = std::find_if(lines.begin(), lines.end(),
+                                [](const std::string& l) { return l.find("-0.005") != std::string::npos; });
+  ASSERT_NE(row, lines.end());
+  EXPECT_NE(row->find("failed: ground_impact"), std::string::npos) << *row;
+  EXPECT_EQ(row->find("nan"), std::string::npos) << *row;
+}
+
 TEST(TextTable, ColumnsAreAsWideAsTheirWidestCellAndLinesHaveNoTrailingSpaces) {
   TextTable table({{"id", TextTable::Align::left}, {"n"}, {"note", TextTable::Align::left}});
   table.add_row({"a", "1000", "x"});
