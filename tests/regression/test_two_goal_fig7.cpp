@@ -1,10 +1,12 @@
 // The mission that replaces the report's Fig. 7 reading (missions/rally6/fig7-two-goals.yaml):
 // both tilt amplitudes varied by Newton's method from Run 2's values (-0.006, -0.007034643 rad/s,
 // the reference page's Appendix D corrected) to psi = 0 and 185.2 km at 290 s.
-// - Convergence: Newton's method with a forward-difference Jacobian converges quadratically near
-//   the root; measured, the scaled residual falls 3e4 -> 3.5e3 -> 0.23 -> 2e-7 -> 5e-9 in four
-//   updates. Asserted: converged within 6 updates, and the update before the last at least 100
-//   times smaller than the one before it (the last one sits at the rounding floor: 2e-7 -> 5e-9).
+// - Convergence: Newton's method with a forward-difference Jacobian, then Broyden's update while
+//   each step halves the residual, converges superlinearly near the root; measured, the scaled
+//   residual falls 3e4 -> 3.8e3 -> 319 -> 26 -> 0.35 -> 1.1e-4 -> 1.2e-7 in six updates, nine
+//   flights (a Jacobian by differences every step took four updates, thirteen flights).
+//   Asserted: converged within 6 updates, and the update before the last at least 100 times
+//   smaller than the one before it (the last one sits near the rounding floor).
 // - An independent check: Problem 2's one-variable secant (burn2's amplitude for psi = 0), with
 //   burn1's amplitude fixed at Newton's value, must land on the same point, 185.2 km at 290 s, to
 //   the goal tolerances (1 m, 1e-6 rad) and the secant's own step (2e-6 rad/s moves the altitude
@@ -31,7 +33,7 @@ double scaled(const TargetIterate& it, const TargetSettings& t) {
   return std::hypot(it.residuals[0] / t.goals[0].tolerance, it.residuals[1] / t.goals[1].tolerance);
 }
 
-TEST(TwoGoalFig7, ConvergesQuadraticallyFromRun2) {
+TEST(TwoGoalFig7, ConvergesFromRun2) {
   const MissionSettings m = fig7_mission();
   std::vector<TrajectoryRow> rows;
   SolveObservers observers;
