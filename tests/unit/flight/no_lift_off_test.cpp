@@ -47,8 +47,9 @@ TEST(NoLiftOff, OnlyAtRestOnTheGround) {
 }
 
 TEST(NoLiftOff, ATrialBelowWeightFailsTheSolveWithItsOwnTermination) {
+  // The first guess: there is no good trial to step back toward (solve/secant.h).
   MissionSettings m = ascent::testing::report_mission(TiltSettings{-0.008, 10, 25}, std::nullopt);
-  m.targets = {ascent::testing::psi_target(0, StageField::vacuum_thrust, 665000 * kNewtonsPerLbf, 300000 * kNewtonsPerLbf)};
+  m.targets = {ascent::testing::psi_target(0, StageField::vacuum_thrust, 300000 * kNewtonsPerLbf, 665000 * kNewtonsPerLbf)};
   const Summary s = solve_mission(m);
   EXPECT_EQ(s.termination, Termination::no_lift_off);
   ASSERT_TRUE(s.failed_stage.has_value());
@@ -56,8 +57,27 @@ TEST(NoLiftOff, ATrialBelowWeightFailsTheSolveWithItsOwnTermination) {
   ASSERT_TRUE(s.failed_time_s.has_value());
   EXPECT_EQ(*s.failed_time_s, 0.0);
   ASSERT_EQ(s.targets.size(), 1u);
-  EXPECT_EQ(s.targets[0].iterations.size(), 2u);  // the first guess flew, the second did not lift off
+  ASSERT_EQ(s.targets[0].iterations.size(), 1u);  // the first guess did not lift off
+  ASSERT_TRUE(s.targets[0].iterations[0].failure.has_value());
+  EXPECT_EQ(*s.targets[0].iterations[0].failure, Termination::no_lift_off);
   EXPECT_NE(s.reason.find("no lift-off"), std::string::npos) << s.reason;
+}
+
+TEST(NoLiftOff, ASecondGuessBelowWeightIsSteppedBackFrom) {
+  // Halfway back toward the first guess, (665000 + 300000)/2 = 482500 lbf: 1.866e6 N at sea
+  // level, above the weight of 1.7778e6 N, so it lifts off (and, tilted at -0.008 rad/s on so
+  // little thrust, comes down in burn1: the steps back go on from there).
+  MissionSettings m = ascent::testing::report_mission(TiltSettings{-0.008, 10, 25}, std::nullopt);
+  m.targets = {ascent::testing::psi_target(0, StageField::vacuum_thrust, 665000 * kNewtonsPerLbf, 300000 * kNewtonsPerLbf)};
+  const Summary s = solve_mission(m);
+  ASSERT_EQ(s.targets.size(), 1u);
+  const std::vector<TargetIterate>& it = s.targets[0].iterations;
+  ASSERT_GE(it.size(), 3u);
+  ASSERT_TRUE(it[1].failure.has_value());
+  EXPECT_EQ(*it[1].failure, Termination::no_lift_off);
+  EXPECT_NE(it[1].failure_reason.find("no lift-off"), std::string::npos) << it[1].failure_reason;
+  EXPECT_DOUBLE_EQ(it[2].values[0], 482500 * kNewtonsPerLbf);
+  EXPECT_TRUE(!it[2].failure || *it[2].failure != Termination::no_lift_off) << it[2].failure_reason;
 }
 
 }  // namespace
