@@ -3,6 +3,8 @@
 // - Problem 1 with its tilt starting 6 s into burn1: the second guess, -0.005 rad/s, hits the
 //   ground in burn2; the solve used to end there. Now trial 3 is -0.003 (halfway back to the first
 //   guess, exact in binary as -0.001 + (-0.005 + 0.001)/2) and the target converges.
+// - A low-thrust upper stage (burn2 at 40000 lbf) whose second guess, -0.01 rad/s, hits the
+//   ground: the same step back (before: exit 1 in trial 2).
 // - Start 7.25 s: the step fell below tolerance (2e-6 rad/s) while psi missed by -1.39e-6 rad
 //   (goal_tolerance 1e-6 rad): the solve used to fail goal_missed; one more update meets it.
 // - Problem 1 with a goal tolerance of 1e-18 rad, below what psi's rounding resolves: the steps
@@ -38,6 +40,20 @@ TEST(Regression, SecantStepsBackFromAGroundImpact) {
   EXPECT_NE(t.iterations[1].failure_reason.find("ground impact"), std::string::npos);
   EXPECT_EQ(t.iterations[2].values.front(), -0.003);
   EXPECT_FALSE(t.iterations[2].failure.has_value());
+  EXPECT_LE(std::fabs(s.final->flight_path_angle_rad), 1e-6);
+}
+
+TEST(Regression, LowThrustUpperStageStepsBackFromItsSecondGuess) {
+  // burn2 at 40000 lbf (thrust/weight 0.33 at its start) with guesses -0.001, -0.01 rad/s: the
+  // second turns it into the ground in burn2; halfway back, -0.0055, flies.
+  const Summary s = solve_with("missions/rally6/problem-1.yaml",
+                               {{"burn2.vacuum_thrust", "40000 lbf"}, {"targets.1.guesses", "[-0.001, -0.01]"}});
+  ASSERT_TRUE(s.ok()) << s.reason;
+  const std::vector<TargetIterate>& it = s.targets.front().iterations;
+  ASSERT_GE(it.size(), 3u);
+  ASSERT_TRUE(it[1].failure.has_value());
+  EXPECT_EQ(*it[1].failure, Termination::ground_impact);
+  EXPECT_EQ(it[2].values.front(), -0.001 + (-0.01 + 0.001) / 2.0);
   EXPECT_LE(std::fabs(s.final->flight_path_angle_rad), 1e-6);
 }
 
