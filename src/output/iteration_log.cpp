@@ -12,7 +12,9 @@ std::string format_newton_trial_line(const TrialEvent& trial, const std::string&
   std::string values, residuals;
   for (double v : trial.values) values += fmt::format("{}{:.10g}", values.empty() ? "" : ", ", v);
   for (double r : trial.residuals) residuals += fmt::format("{}{:.10g}", residuals.empty() ? "" : ", ", r);
-  if (!trial.failure.empty()) return fmt::format("{}  trial {}: values [{}] failed: {}", target, trial.index, values, trial.failure);
+  if (!trial.failure.empty()) {
+    return fmt::format("{}  trial {}: values [{}] failed: {}", target, trial.index, values, trial.failure);
+  }
   return fmt::format("{}  trial {}: values [{}], residuals [{}]", target, trial.index, values, residuals);
 }
 

@@ -46,10 +46,11 @@ void broyden_update(std::vector<std::vector<double>>& jacobian, const std::vecto
 
 // `trial(values, residuals)` fills one residual per goal and returns false when the flight failed.
 // Converged when a step is small and every |residual_i| <= goal_scale_i; a small step with a goal
-// still missed goes on (with a Jacobian rebuilt by differences) and stops with goal_missed only when
-// such a step, from a Jacobian of the finest differences, did not halve the scaled residual. A failed trial in the line search is stepped back
-// from (the step halved); the solve stops with trial_failed, the failing values last in
-// `iterations`, when the start or a Jacobian column fails, or after kFailedHalvings.
+// still missed goes on (with a Jacobian rebuilt by differences) and stops with goal_missed only
+// when such a step, from a Jacobian of the finest differences, did not halve the scaled residual.
+// A failed trial in the line search is stepped back from (the step halved); the solve stops with
+// trial_failed, the failing values last in `iterations`, when the start or a Jacobian column
+// fails, or after kFailedHalvings.
 template <class Trial>
 NewtonResult newton_solve(const NewtonSettings& settings, Trial&& trial);
 

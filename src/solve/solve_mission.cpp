@@ -185,7 +185,6 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
   std::vector<StageSettings> trial_stages = stages;
   std::optional<FlightOutcome> failed_flight;
   std::string out_of_range;
-  double out_of_range_value = 0.0;
   // One per trial flown, in the order of the secant's iterations: why it failed, if it did.
   std::vector<std::pair<std::optional<Termination>, std::string>> failures;
   auto trial = [&](double value, double& residual) {
@@ -194,7 +193,6 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
     out_of_range = stage_out_of_range(varied);
     if (out_of_range.empty()) out_of_range = derive_again_for_durations(mission, target, trial_stages);
     if (!out_of_range.empty()) {
-      out_of_range_value = value;
       failed_flight.reset();
       failures.emplace_back(Termination::parameter_out_of_range,
                             fmt::format("trial value {} is out of range: {}", value, out_of_range));
@@ -243,8 +241,7 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
                                 value, stepped_back));
       } else {
         summary.termination = Termination::parameter_out_of_range;
-        summary.reason =
-            fmt::format("trial value {} is out of range: {}{}", out_of_range_value, out_of_range, stepped_back);
+        summary.reason = failures.back().second + stepped_back;
       }
       return false;
     case SecantStatus::equal_residuals:
