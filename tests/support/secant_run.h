@@ -2,6 +2,7 @@
 // secant method read both the result and what on_trial saw, trial by trial.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "solve/secant.h"
@@ -16,6 +17,17 @@ struct SolveRun {
   SecantResult result;
   std::vector<Seen> seen;
 };
+
+inline SecantSettings secant_settings(double first_guess, double second_guess, double tolerance, int max_iterations,
+                                      double goal_tolerance = std::numeric_limits<double>::infinity()) {
+  SecantSettings s;
+  s.first_guess = first_guess;
+  s.second_guess = second_guess;
+  s.tolerance = tolerance;
+  s.max_iterations = max_iterations;
+  s.goal_tolerance = goal_tolerance;
+  return s;
+}
 
 template <class F>
 SolveRun solve(const SecantSettings& settings, F&& f) {

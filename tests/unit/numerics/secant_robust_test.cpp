@@ -26,12 +26,7 @@ using ascent::testing::solve;
 using ascent::testing::SolveRun;
 
 SecantSettings settings(double g1, double g2, double tol, double goal_tolerance) {
-  SecantSettings s;
-  s.first_guess = g1;
-  s.second_guess = g2;
-  s.tolerance = tol;
-  s.goal_tolerance = goal_tolerance;
-  return s;
+  return ascent::testing::secant_settings(g1, g2, tol, 50, goal_tolerance);
 }
 
 // y = x - 3 whose flight fails above `edge` (a trial that hits the ground, say).

@@ -34,12 +34,7 @@ using ascent::testing::solve;
 using ascent::testing::SolveRun;
 
 SecantSettings settings(double g1, double g2, double tol = 2e-6, int max_iterations = 50) {
-  SecantSettings s;
-  s.first_guess = g1;
-  s.second_guess = g2;
-  s.tolerance = tol;
-  s.max_iterations = max_iterations;
-  return s;
+  return ascent::testing::secant_settings(g1, g2, tol, max_iterations);
 }
 
 bool square_minus_two(double x, double& y) {
