@@ -15,6 +15,7 @@
 #include "loader/bind.h"
 #include "loader/field_table.h"
 #include "loader/overrides.h"
+#include "loader/set_of_varied.h"
 #include "loader/source.h"
 #include "loader/walk.h"
 
@@ -84,6 +85,7 @@ MissionSettings load_mission_text(std::string_view text, const std::string& sour
     }
   }();
   MissionSettings settings = bind_mission(mission, source_name);
+  reject_set_of_varied(settings, mission, sets);
   check_mission(settings, mission);
   return settings;
 }

@@ -62,6 +62,10 @@ std::optional<std::string> Overrides::first_below(const std::string& path) const
   return std::nullopt;
 }
 
+bool Overrides::took(const std::string& path) const {
+  return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.taken && e.path == path; });
+}
+
 void Overrides::check_all_taken() const {
   for (const auto& e : entries_) {
     if (e.taken) continue;

@@ -34,6 +34,8 @@ class Overrides {
   void offer(std::string path) { known_paths_.push_back(std::move(path)); }
   // Throws InputError for the first override not taken.
   void check_all_taken() const;
+  // An override of exactly `path` was taken: the mission's value there is the command line's.
+  bool took(const std::string& path) const;
 
   // Where values an override brings (or a block it implies) are said to come from.
   const Source& command_line() const { return command_line_; }

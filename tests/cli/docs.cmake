@@ -6,6 +6,8 @@
 # docs.readme_outputs       the outputs the README quotes (solve Problem 1, fig7.py, check) == real runs.
 # docs.readme               first screen, sections, links and images, the example mission solves and checks.
 # docs.images               scripts/docs/make_images.sh draws every image the README embeds, each small.
+# docs.output_keys          every summary.json key and output column the shipped missions and the runs
+#                           listed in tests/docs/check_output_keys.py emit is named in the README's Outputs.
 #
 # All run under Debian's /usr/bin/python3; those needing matplotlib skip (77) without it.
 add_test(NAME docs.mission_format
@@ -19,8 +21,11 @@ add_test(NAME docs.readme_outputs
 add_test(NAME docs.readme
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_readme.py
           --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
+add_test(NAME docs.output_keys
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_output_keys.py
+          --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
 add_test(NAME docs.images
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/run_make_images.sh
           $<TARGET_FILE:ascent> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs/images)
 set_tests_properties(docs.mission_format docs.mission_format_tool docs.readme_outputs docs.readme
-  docs.images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS docs)
+  docs.output_keys docs.images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS docs)

@@ -32,6 +32,21 @@ expect_status window 2
 expect_nothing_flown window
 expect_entries "$SCRATCH/runs" ""
 
+# Regression (issue 11, item 8): a --set of the value a target varies did nothing, silently.
+# It is an input error at the target's vary (missions/rally6/problem-1.yaml line 56, column 11),
+# for solve and for sweep alike.
+run set_of_varied "$ASCENT" solve "$PROBLEM1" --out "$SCRATCH/runs/p1" --set burn1.tilt.amplitude=-0.006
+expect_status set_of_varied 2
+expect_nothing_flown set_of_varied
+expect_err_contains set_of_varied "problem-1.yaml:56:11: targets.1.vary: found burn1.tilt.amplitude, which --set"
+expect_entries "$SCRATCH/runs" ""
+run sweep_set_of_varied "$ASCENT" sweep "$PROBLEM1" --out "$SCRATCH/runs/s.csv" --vary 'burn1.duration=119 s,120 s' \
+  --set burn1.tilt.amplitude=-0.006
+expect_status sweep_set_of_varied 2
+expect_nothing_flown sweep_set_of_varied
+expect_err_contains sweep_set_of_varied "targets.1 solves for it"
+expect_entries "$SCRATCH/runs" ""
+
 # Unwritable: the output folder's parent is a regular file.
 echo "not a folder" >"$SCRATCH/runs/file"
 run parent_is_file "$ASCENT" solve "$PROBLEM1" --out "$SCRATCH/runs/file/p1"

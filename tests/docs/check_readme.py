@@ -14,14 +14,17 @@ can solve, plot and write a new mission. Checked, each a yes/no question (no tol
 - the example mission (the ```yaml block after `<!-- example-mission: FILE -->`) is valid, solves
   with exit 0, and with the `expect` block after `<!-- example-expect: FILE -->` appended, passes
   `ascent check`;
-- every subcommand `ascent --help` lists is named in the README as `ascent NAME`;
-- every key of the summary.json and every column of the trajectory.csv that Problem 1's solve
-  writes is named in the README (in backticks).
+- every file or folder the README names in backticks that belongs to the repository (a path
+  under one of its top-level folders, or a bare source-file name such as `fig7.py`) exists in
+  it, and the README cites no document outside it (FOREIGN_REFERENCES): a reader has only the
+  repository (issue 11, item 13);
+- every subcommand `ascent --help` lists is named in the README as `ascent NAME`.
+(That every output key is documented is tests/docs/check_output_keys.py's job.)
 Exits 1 on any failure, listing them all.
 """
 
 import argparse
-import json
+import glob
 import os
 import re
 import subprocess
@@ -169,6 +172,58 @@ def check_links(lines, root, report):
     report.ok(f"{count} links and images checked")
 
 
+# Names a reader writes or a run creates, not files of the repository: the example mission the
+# README has you save, and a missing file in an example error message.
+NOT_IN_REPOSITORY = {"missions/mine/my-rocket.yaml", "missions/rally6/problem-9.yaml"}
+# Documents that exist only outside the repository, which the README must not send a reader to.
+FOREIGN_REFERENCES = ["interface.md", "the reference page", "appendix-d.md", "shared/"]
+SOURCE_FILE = re.compile(r"^[\w.-]+\.(md|cpp|h|py|sh|cmake|sbatch)$")
+BACKTICKS = re.compile(r"`([^`\n]+)`")
+
+
+def repository_files(root):
+    """The repository's files and folders, relative to root (build trees and .git left out)."""
+    found = set()
+    for folder, subfolders, files in os.walk(root):
+        rel = os.path.relpath(folder, root)
+        subfolders[:] = [d for d in subfolders if d != ".git" and not d.startswith("build")
+                         and not (rel == "." and d == "out")]
+        for name in files + subfolders:
+            found.add(os.path.normpath(os.path.join(rel, name)))
+    return found
+
+
+def check_file_references(lines, root, report):
+    files = repository_files(root)
+    tops = {path for path in files if os.sep not in path and os.path.isdir(os.path.join(root, path))}
+    basenames = {os.path.basename(path) for path in files}
+    count = 0
+    for k, line in outside_code(lines):
+        for quoted in BACKTICKS.findall(line):
+            name = quoted.rstrip("/")
+            if " " in name or name in NOT_IN_REPOSITORY:
+                continue
+            top = name.split("/", 1)[0]
+            if "/" in name and top in tops:
+                count += 1
+                pattern = os.path.join(root, name)
+                if not (glob.glob(pattern) if "*" in name else os.path.exists(pattern)):
+                    report.fail(f"line {k + 1}: `{quoted}` is not in the repository")
+            elif "/" in name and SOURCE_FILE.match(os.path.basename(name)):
+                count += 1  # a source file named from src/, as `flight/fly.h`
+                if not os.path.exists(os.path.join(root, "src", name)):
+                    report.fail(f"line {k + 1}: `{quoted}` is not in the repository (nor under src/)")
+            elif "/" not in name and SOURCE_FILE.match(name):
+                count += 1
+                if name not in basenames:
+                    report.fail(f"line {k + 1}: `{quoted}` names no file of the repository")
+        for phrase in FOREIGN_REFERENCES:
+            if phrase in line.lower():
+                report.fail(f"line {k + 1}: cites {phrase!r}, which is not in the repository; "
+                            f"state the facts, or name the report by its title")
+    report.ok(f"{count} file references resolve inside the repository")
+
+
 def marked_block(lines, marker, report):
     """{file: body} of the ```yaml blocks that follow a `<!-- MARKER: FILE -->` line."""
     blocks = {}
@@ -244,39 +299,6 @@ def check_commands(text, ascent, report):
     report.ok(f"subcommands documented: {', '.join(listed)}")
 
 
-def output_keys(value, depth=0):
-    """The keys of a summary.json, down to the objects inside its top-level ones."""
-    keys = []
-    if isinstance(value, list):
-        value = value[0] if value and isinstance(value[0], dict) else {}
-    if isinstance(value, dict) and depth < 3:
-        for key, child in value.items():
-            keys.append(key)
-            if key != "mission_resolved":
-                keys.extend(output_keys(child, depth + 1))
-    return keys
-
-
-def check_outputs(text, source, ascent, report):
-    with tempfile.TemporaryDirectory(prefix="ascent-readme-") as work:
-        out = os.path.join(work, "p1")
-        done = run([ascent, "solve", "missions/rally6/problem-1.yaml", "--out", out], source)
-        if done.returncode != 0:
-            report.fail(f"solve Problem 1 exited {done.returncode}: {done.stderr[-600:]}")
-            return
-        with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
-            summary = json.load(f)
-        with open(os.path.join(out, "trajectory.csv"), encoding="utf-8") as f:
-            columns = f.readline().strip().split(",")
-    missing = [key for key in dict.fromkeys(output_keys(summary) + columns)
-               if not re.search(rf"`{re.escape(key)}(\[\])?`", text)]
-    if missing:
-        report.fail("outputs of `ascent solve` the README never names: "
-                    + ", ".join(missing))
-    else:
-        report.ok(f"every summary.json key and trajectory.csv column is documented")
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--root", required=True, help="the source folder")
@@ -293,9 +315,9 @@ def main():
     check_first_screen(lines, report)
     check_sections(lines, report)
     check_links(lines, args.root, report)
+    check_file_references(lines, args.root, report)
     check_example_mission(lines, ascent, report)
     check_commands(text, ascent, report)
-    check_outputs(text, args.root, ascent, report)
     if report.failures:
         print(f"{len(report.failures)} README check(s) failed")
         return 1

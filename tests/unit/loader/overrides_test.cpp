@@ -15,6 +15,7 @@ namespace ascent {
 namespace {
 
 using testing::error_of;
+using testing::kind_of;
 using testing::minimal_mission;
 
 MissionSettings load_with(std::vector<Override> overrides) {
@@ -124,6 +125,28 @@ TEST(Overrides, UnknownPathsAreSuggestedAPath) {
   // A whole stage is not a value; nothing is near enough to suggest.
   EXPECT_EQ(error_of(minimal_mission(), {{"burn1", "{}"}}),
             "--set: found the path \"burn1\", which this mission does not have, " + expected);
+}
+
+// Issue 11, item 8: the target's first trial overwrote the set value, so the --set did nothing.
+// The message is compared whole: it must name the target and the place of its vary (line 25,
+// column 11 of tests/fixtures/good/minimal.yaml).
+TEST(Regression, SetOfAVariedPathIsAnInputError) {
+  EXPECT_EQ(error_of(minimal_mission(), {{"burn1.tilt.amplitude", "-0.006"}}),
+            "m.yaml:25:11: targets.1.vary: found burn1.tilt.amplitude, which --set burn1.tilt.amplitude also sets: "
+            "targets.1 solves for it, so the set value would be overwritten, expected a --set of a value no target "
+            "varies (to start targets.1 elsewhere, --set targets.1.guesses)");
+  EXPECT_EQ(kind_of(minimal_mission(), {{"burn1.tilt.amplitude", "-0.006"}}), InputError::Kind::semantic);
+  // A path of the same stage that no target varies is still an ordinary override.
+  EXPECT_EQ(load_with({{"burn1.tilt.start", "12 s"}}).stages[0].tilt->start_s, 12.0);
+  // Newton's form: each path of the list is checked, and the hint names its `start`.
+  const std::string newton = testing::edited(minimal_mission(), "vary: burn1.tilt.amplitude\n    guesses: [-0.001, -0.005]\n    flight_path_angle: 0.3 rad\n    tolerance: 2e-6",
+                                             "vary: [burn1.tilt.amplitude, burn1.duration]\n    start: [-0.001, 120 s]\n"
+                                             "    flight_path_angle: 0.3 rad\n    altitude: 40 km\n    tolerance: [2e-6, 1e-6]");
+  ASSERT_EQ(error_of(newton), "loaded");
+  EXPECT_EQ(error_of(newton, {{"burn1.duration", "121 s"}}),
+            "m.yaml:25:11: targets.1.vary: found burn1.duration, which --set burn1.duration also sets: targets.1 "
+            "solves for it, so the set value would be overwritten, expected a --set of a value no target varies (to "
+            "start targets.1 elsewhere, --set targets.1.start)");
 }
 
 TEST(Overrides, StageIdsCannotBeSet) {

@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""Every key and column ascent writes is documented: check_output_keys.py --root SOURCE_DIR --ascent ASCENT
+
+Reference: the README's Outputs section, which promises to describe every key of summary.json and
+every column of trajectory.csv and injection-table.csv (issue 11, item 12: 24 keys had drifted out
+of it). The outputs are not listed here by hand: the script solves every shipped mission and the
+runs in EXTRA_RUNS, which exist to make the writer emit the records a shipped mission does not (a
+failure, warnings, a capability against a speed floor), walks every key of every summary.json at
+every depth (every item of every list, not only the first), and fails on each one the Outputs
+section does not name in backticks. Each extra run names a key it must produce, so a run that
+stops exercising its record fails instead of passing vacuously. A yes/no check: no tolerances.
+
+To document a new key, add it to the README's Outputs section; if no run below emits it yet, add a
+run to EXTRA_RUNS that does, with that key as its `must_have`.
+Exits 1 on any failure, listing them all.
+"""
+
+import argparse
+import glob
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+# (why the run is here, mission, extra arguments to `ascent solve`, a key path it must produce)
+EXTRA_RUNS = [
+    ("a failed final flight: reason, stage and time of the failure",
+     "missions/rally6/problem-1.yaml", ["--set", "coast2.duration=5000 s"], "reason"),
+    ("a target that fails to converge: the failure's record beside its iterates",
+     "missions/rally6/problem-1.yaml", ["--set", "targets.1.max_iterations=1"], "termination"),
+    ("angle-of-attack warnings",
+     "tests/fixtures/good/angle-of-attack-warning.yaml", [], "warnings[].start_time_s"),
+    ("a capability against a speed floor (the keys ending _km_s), with a trial that fails",
+     "missions/vehicle/table6-payload-capability.yaml",
+     ["--set", "capability.min_perigee_altitude=", "--set", "capability.min_inertial_speed=7.79 km/s"],
+     "capability.margin_km_s"),
+    ("several launch azimuths: injection-table.csv",
+     "missions/rally6/fig7-two-goals.yaml", ["--set", "launch_site.azimuth=[80 deg, 90 deg]"],
+     "injection.note"),
+]
+
+OUTPUTS_HEADING = "## Outputs"
+BACKTICKED = re.compile(r"`([^`]+)`")
+
+
+def outputs_section(text):
+    """The README's Outputs section: from its heading to the next second-level heading."""
+    start = text.find("\n" + OUTPUTS_HEADING + "\n")
+    if start < 0:
+        return None
+    end = text.find("\n## ", start + 1)
+    return text[start:end if end >= 0 else len(text)]
+
+
+def documented_names(section):
+    """Every name the section writes in backticks, with a trailing [] dropped."""
+    names = set()
+    for quoted in BACKTICKED.findall(section):
+        names.add(quoted[:-2] if quoted.endswith("[]") else quoted)
+    return names
+
+
+def key_paths(value, prefix=""):
+    """(path, key) of every key below value, every list item walked; mission_resolved is the
+    mission's own keys (the Mission format section documents them), so it is not entered."""
+    if isinstance(value, list):
+        for item in value:
+            yield from key_paths(item, prefix + "[]")
+    elif isinstance(value, dict):
+        for key, child in value.items():
+            path = f"{prefix}.{key}" if prefix else key
+            yield path, key
+            if path != "mission_resolved":
+                yield from key_paths(child, path)
+
+
+def csv_header(path):
+    with open(path, encoding="utf-8") as f:
+        return f.readline().strip().split(",")
+
+
+def solve(ascent, source, mission, extra, out):
+    command = [ascent, "solve", mission, "--out", out] + extra
+    return subprocess.run(command, cwd=source, capture_output=True, text=True, timeout=600)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--root", required=True, help="the source folder")
+    parser.add_argument("--ascent", required=True, help="the ascent binary")
+    args = parser.parse_args()
+    ascent = os.path.abspath(args.ascent)
+    with open(os.path.join(args.root, "README.md"), encoding="utf-8") as f:
+        section = outputs_section(f.read())
+    if section is None:
+        print(f"FAIL the README has no '{OUTPUTS_HEADING}' section")
+        return 1
+    names = documented_names(section)
+
+    shipped = sorted(os.path.relpath(p, args.root)
+                     for p in glob.glob(os.path.join(args.root, "missions", "**", "*.yaml"), recursive=True))
+    runs = [("a shipped mission", m, [], None) for m in shipped] + EXTRA_RUNS
+    failures = []
+    emitted = {}  # name -> the first place it was seen, for the message
+    with tempfile.TemporaryDirectory(prefix="ascent-keys-") as work:
+        for k, (why, mission, extra, must_have) in enumerate(runs):
+            out = os.path.join(work, f"run-{k}")
+            done = solve(ascent, args.root, mission, extra, out)
+            shown = " ".join([mission] + extra)
+            # 1 is a failed flight or solve, which still writes its summary; 2 would write nothing.
+            if done.returncode not in (0, 1):
+                failures.append(f"{shown} ({why}): solve exited {done.returncode}: {done.stderr.strip()[-400:]}")
+                continue
+            with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+                paths = list(key_paths(json.load(f)))
+            for path, key in paths:
+                emitted.setdefault(key, f"summary.json {path}, from {shown}")
+            for name in ("trajectory.csv", "injection-table.csv"):
+                if os.path.exists(os.path.join(out, name)):
+                    for column in csv_header(os.path.join(out, name)):
+                        emitted.setdefault(column, f"{name} column, from {shown}")
+            if must_have and must_have not in {path for path, _ in paths}:
+                failures.append(f"{shown} ({why}): its summary.json no longer has {must_have}")
+        if not os.path.exists(os.path.join(work, f"run-{len(runs) - 1}", "injection-table.csv")):
+            failures.append("the run for injection-table.csv wrote none")
+
+    missing = [f"`{name}` ({where})" for name, where in emitted.items() if name not in names]
+    for line in missing:
+        failures.append(f"the README's Outputs section does not name {line}")
+    for line in failures:
+        print(f"FAIL {line}")
+    if failures:
+        print(f"{len(failures)} output-key check(s) failed")
+        return 1
+    print(f"ok   {len(emitted)} keys and columns from {len(runs)} runs, each named in the Outputs section")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
