@@ -44,6 +44,17 @@ target_link_libraries(ascent_core PUBLIC yaml-cpp fmt::fmt CLI11::CLI11)
 add_executable(ascent src/main.cpp)
 target_link_libraries(ascent PRIVATE ascent_core)
 
+# `cmake --install build --prefix PREFIX`: PREFIX/bin/ascent, and the shipped missions (with the
+# schema their first line points editors at) in PREFIX/share/ascent, where `ascent study` finds
+# its default missions from any working directory. The binary finds that folder relative to
+# itself, so the prefix can move after installation. Nothing else is read at run time.
+include(GNUInstallDirs)
+install(TARGETS ascent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY missions schemas DESTINATION ${CMAKE_INSTALL_DATADIR}/ascent)
+file(RELATIVE_PATH ASCENT_DATA_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DATADIR}/ascent)
+set_source_files_properties(src/cli/default_missions.cpp PROPERTIES
+  COMPILE_DEFINITIONS ASCENT_DATA_FROM_BIN="${ASCENT_DATA_FROM_BIN}")
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -109,18 +109,25 @@ int run_check(const CheckOptions& options) {
   std::vector<CheckItem> items;
   for (const std::string& path : options.paths) collect(path, items);
 
-  int passed = 0, failed = 0;
-  bool any_invalid = false;
+  int passed = 0, failed = 0, invalid = 0, skipped = 0;
   for (const CheckItem& item : items) {
     const FileVerdict verdict = item.error.empty() ? check_file(item.file) : FileVerdict{Verdict::invalid, item.error};
-    if (verdict.verdict == Verdict::pass) ++passed;
-    if (verdict.verdict == Verdict::fail || verdict.verdict == Verdict::invalid) ++failed;
-    any_invalid = any_invalid || verdict.verdict == Verdict::invalid;
+    switch (verdict.verdict) {
+      case Verdict::pass: ++passed; break;
+      case Verdict::fail: ++failed; break;
+      case Verdict::invalid: ++invalid; break;
+      case Verdict::skip: ++skipped; break;
+    }
     fmt::print("{} {}: {}\n", verdict_word(verdict.verdict), item.file, verdict.detail);
     std::fflush(stdout);  // a long check shows its progress even through a pipe
   }
-  fmt::print("{} passed, {} failed\n", passed, failed);
-  if (any_invalid) return exit_invalid_input;
+  // The contract's "N passed, N failed" counts PASS and FAIL lines only; an INVALID file was never
+  // compared, so it is not a failure of its expectations, and is counted on its own, as SKIP is.
+  std::string closing = fmt::format("{} passed, {} failed", passed, failed);
+  if (invalid > 0) closing += fmt::format(", {} invalid", invalid);
+  if (skipped > 0) closing += fmt::format(", {} skipped", skipped);
+  fmt::print("{}\n", closing);
+  if (invalid > 0) return exit_invalid_input;
   return failed > 0 ? exit_failed : exit_ok;
 }
 

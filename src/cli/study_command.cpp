@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/default_missions.h"
 #include "cli/exit_status.h"
 #include "loader/load_mission.h"
 #include "study/study_tables.h"
@@ -22,13 +23,17 @@ CLI::App* add_study_command(CLI::App& app, StudyOptions& options) {
       "study", "Compare the integrators on missions with targets: convergence and work-precision tables (markdown)");
   command->add_option("MISSION", options.missions,
                       "Missions with a target (default: the report's Run 1 and Run 2, "
-                      "missions/rally6/problem-1.yaml and problem-2.yaml, from the source folder)");
+                      "missions/rally6/problem-1.yaml and problem-2.yaml, from the working directory or else "
+                      "from the installed share/ascent)");
   command->add_option("--repeats", options.repeats, "Time each flight this many times, keeping the best; 0: no times")
       ->check(CLI::Range(0, 1000));
   return command;
 }
 
-int run_study(const StudyOptions& options) {
+int run_study(StudyOptions options) {
+  if (options.missions.empty()) {
+    options.missions = find_default_study_missions(std::filesystem::current_path(), installed_data_folder());
+  }
   std::vector<MissionSettings> missions;
   for (const std::string& file : options.missions) {
     missions.push_back(load_mission_file(file));

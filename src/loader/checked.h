@@ -20,6 +20,7 @@ struct Checked {
   Type type = Type::block;
   double number = 0.0;                      // number: SI
   std::optional<units::Kind> written_kind;  // number: the kind of the unit written; none for a bare number
+  std::string written_unit;                 // number: the unit's name as written ("deg"); empty for a bare number
   std::int64_t integer = 0;
   std::string text;                                      // text and choice
   bool boolean = false;                                  // boolean

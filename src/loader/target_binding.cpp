@@ -169,7 +169,7 @@ TargetSettings bind_target(const BlockReader& r, const MissionSettings& m, const
   std::vector<const Checked*> goal_values;  // in the table's goal order
   for (const auto& g : goals()) {
     if (const Checked* goal = r.member(g.key)) {
-      t.goals.push_back({g.goal, goal->number, g.default_tolerance});
+      t.goals.push_back({g.goal, goal->number, g.default_tolerance, goal->written_unit});
       goal_values.push_back(goal);
     }
   }

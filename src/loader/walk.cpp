@@ -320,6 +320,7 @@ class Walker {
         }
         out.number = q.si;
         out.written_kind = q.kind;
+        out.written_unit = std::string(q.unit->name);
         return out;
       case Problem::no_unit:
         fail(kShape, here, path, describe(s, "a quoted string: a number needs no quotes, a quantity needs a unit"),

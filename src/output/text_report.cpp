@@ -21,6 +21,17 @@ std::string header_with_unit(const char* name, const char* unit) {
   return *unit ? fmt::format("{} ({})", name, unit) : std::string(name);
 }
 
+// A goal as the mission gave it: an angle written in degrees in degrees (40 deg, not
+// 0.6981317007977318 rad), lengths and speeds in the burnout table's units (185.2 km, not
+// 185200 m). The residuals below stay SI.
+std::string goal_text(const TargetGoal& goal) {
+  if (goal.kind == GoalKind::flight_path_angle && goal.written_unit == "deg") {
+    return with_unit(degrees_for_output(goal.value), "deg");
+  }
+  const ReportValue shown = in_report_units(goal.kind, goal.value);
+  return with_unit(shown.value, shown.unit);
+}
+
 void append_target(std::string& out, std::size_t index, const TargetResult& result, const MissionSettings& mission) {
   // The summary lists the targets attempted, in the mission's order, so index i is targets[i].
   const TargetSettings* target = index < mission.targets.size() ? &mission.targets[index] : nullptr;
@@ -32,9 +43,7 @@ void append_target(std::string& out, std::size_t index, const TargetResult& resu
   if (target && target->at_stage_index < mission.stages.size()) {
     std::string goals;
     for (std::size_t i = 0; i < target->goals.size(); ++i) {
-      // In the burnout table's units (185.2 km, not 185200 m); the residuals below stay SI.
-      const ReportValue goal = in_report_units(target->goals[i].kind, target->goals[i].value);
-      goals += fmt::format("{}{} = {}", i ? ", " : "", goal_name(target->goals[i].kind), with_unit(goal.value, goal.unit));
+      goals += fmt::format("{}{} = {}", i ? ", " : "", goal_name(target->goals[i].kind), goal_text(target->goals[i]));
     }
     out += fmt::format(" for {} at the end of {}", goals, mission.stages[target->at_stage_index].id);
   }

@@ -113,6 +113,7 @@ struct TargetGoal {
   double value = 0.0;      // SI (rad, m, m/s)
   double tolerance = 1e-6; // goal_tolerance, SI: the goal must then hold this well; default by
                            // the goal's kind: 1e-6 rad, 1 m, 1e-3 m/s
+  std::string written_unit;  // the unit the mission wrote `value` in ("deg"); empty for a bare number
 };
 
 // How a target is solved: the report's secant method on one value from two guesses (`vary` a

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `ascent check`: a PASS/FAIL/INVALID/SKIP line per *.yaml (sorted, recursive), the closing line
-# "N passed, N failed", exit 2 if any invalid, else 1 if any failed, else 0, and no files written.
+# "N passed, N failed" (then ", N invalid" and ", N skipped" when there are any), exit 2 if any
+# invalid, else 1 if any failed, else 0, and no files written.
 # Reference: interface.md ("expect and ascent check"); problem-1.yaml's expect block holds the
 # Appendix D values; the broken copies below change one expected value far outside its tolerance.
 source "$(dirname "$0")/lib.sh"
@@ -24,7 +25,8 @@ expect_out_contains wrong "expected 9.424 km/s ± "  # the mission's value, show
 [[ $(out wrong | tail -1) == "0 passed, 1 failed" ]] || fail "closing line: $(out wrong | tail -1)"
 
 # A folder: the good mission, the broken one, an invalid one and one without expect, recursive
-# and in sorted order. INVALID counts as failed, SKIP in neither; any invalid file makes it 2.
+# and in sorted order. Any invalid file makes it 2. Regression (issue 11, item 15): the closing
+# line counted the INVALID file as failed; each verdict is now counted as what it is.
 cp "$PROBLEM1" suite/a-good.yaml
 sed '/^expect:/,$d' "$PROBLEM1" >suite/c-no-expect.yaml
 sed 's/^    intervals: 40$/    intervals: forty/' "$PROBLEM1" >suite/b-invalid.yaml
@@ -38,14 +40,14 @@ words = [line.split(" ")[:2] for line in lines[:-1]]
 assert words == [["PASS", "suite/a-good.yaml:"], ["INVALID", "suite/b-invalid.yaml:"],
                  ["SKIP", "suite/c-no-expect.yaml:"], ["FAIL", "suite/sub/wrong-speed.yaml:"]], words
 assert "suite/b-invalid.yaml:" in lines[1].split(": ", 1)[1], "INVALID line lacks the error location"
-assert lines[-1] == "1 passed, 2 failed", lines[-1]
+assert lines[-1] == "1 passed, 1 failed, 1 invalid, 1 skipped", lines[-1]
 PY
 
 # Without the invalid file: a failure alone is exit 1.
 rm suite/b-invalid.yaml
 run suite_failed "$ASCENT" check suite
 expect_status suite_failed 1
-[[ $(out suite_failed | tail -1) == "1 passed, 1 failed" ]] || fail "closing line: $(out suite_failed | tail -1)"
+[[ $(out suite_failed | tail -1) == "1 passed, 1 failed, 1 skipped" ]] || fail "closing line: $(out suite_failed | tail -1)"
 
 # An expected failure: the ground impact of tests/cli/failure.sh, expected.
 "$PYTHON" - "$PROBLEM1" impact.yaml <<'PY' || fail "could not make impact.yaml"

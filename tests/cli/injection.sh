@@ -49,6 +49,12 @@ expect_status apogee 0
 [[ $(out apogee) == $'perigee_speed_km_s,apogee_altitude_km,apogee_altitude_nmi\n7.79,,\n8.2458407605,'* ]] ||
   fail "apogee output: $(out apogee)"
 nmi=$(sed -n 3p "$SCRATCH/apogee.out" | cut -d, -f3)
+# Escape speed at 185.2 km is sqrt(2) x 7.79304 = 11.02097 km/s: just below it the apogee is
+# finite, at 11.1 km/s the orbit is open and the fields are empty, as the README says.
+run escape "$ASCENT" apogee --perigee-altitude 185.2km --speed 11.02km/s,11.1km/s
+expect_status escape 0
+[[ $(out escape | sed -n 2p) == 11.02,[0-9]*,[0-9]* && $(out escape | sed -n 3p) == "11.1,," ]] ||
+  fail "apogee at escape speed: $(out escape)"
 "$PYTHON" -c 'import sys; sys.exit(abs(float(sys.argv[1]) - 1062.71) > 0.01)' "$nmi" || fail "apogee $nmi nmi, expected 1062.71"
 run range "$ASCENT" apogee --perigee-altitude 100nmi --speed 7.8km/s:8.0km/s:0.1km/s
 [[ $(out range | cut -d, -f1 | tr '\n' ' ') == "perigee_speed_km_s 7.8 7.9 8 " ]] || fail "range: $(out range)"

@@ -149,6 +149,15 @@ TEST(Regression, SetOfAVariedPathIsAnInputError) {
             "start targets.1 elsewhere, --set targets.1.start)");
 }
 
+// Issue 11, item 15: the text report shows a goal in the unit it was written in, so binding keeps
+// that unit beside the SI value (a bare number has none).
+TEST(Regression, AGoalKeepsTheUnitItWasWrittenIn) {
+  const MissionSettings m = load_with({{"targets.1.flight_path_angle", "40 deg"}});
+  EXPECT_EQ(m.targets[0].goals[0].written_unit, "deg");
+  EXPECT_EQ(m.targets[0].goals[0].value, 40.0 * (3.14159265358979323846 / 180.0));
+  EXPECT_EQ(load_with({{"targets.1.flight_path_angle", "0.3"}}).targets[0].goals[0].written_unit, "");
+}
+
 TEST(Overrides, StageIdsCannotBeSet) {
   EXPECT_EQ(error_of(minimal_mission(), {{"burn1.id", "main"}}),
             "--set: burn1.id: found an override of the id that names burn1, expected a path to a value (ids name the "

@@ -63,6 +63,22 @@ TEST(TextReport, OkReportReadsLikeTheReport) {
   EXPECT_EQ(text_report(ok_summary(), mission_with_one_target()), expected);
 }
 
+// Issue 11, item 15: a goal written `40 deg` came back as 0.6981317007977318 rad. An angle the
+// mission wrote in degrees is shown in degrees (to 12 significant digits, so 40 and not
+// 40.00000000000001); one written in rad or bare stays rad, and lengths stay in km.
+TEST(Regression, AGoalWrittenInDegreesIsReportedInDegrees) {
+  MissionSettings mission = mission_with_one_target();
+  mission.targets[0].goals = {{GoalKind::flight_path_angle, 40.0 * M_PI / 180.0, 1e-6, "deg"},
+                              {GoalKind::altitude, 185200.0, 1.0, "nmi"}};
+  const std::vector<std::string> lines = lines_of(text_report(ok_summary(), mission));
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_EQ(lines[2], "target 1: vary burn1.tilt.amplitude for flight_path_angle = 40 deg, altitude = 185.2 km at the end "
+                      "of coast1");
+  mission.targets[0].goals = {{GoalKind::flight_path_angle, 0.5, 1e-6, "rad"}};
+  EXPECT_EQ(lines_of(text_report(ok_summary(), mission))[2],
+            "target 1: vary burn1.tilt.amplitude for flight_path_angle = 0.5 rad at the end of coast1");
+}
+
 TEST(TextReport, FailedReportOpensWithTheFailureAndHasNoTable) {
   Summary summary;
   summary.mission = "unit-mission";
