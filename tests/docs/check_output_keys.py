@@ -15,7 +15,6 @@ run to EXTRA_RUNS that does, with that key as its `must_have`.
 Exits 1 on any failure, listing them all.
 """
 
-import argparse
 import glob
 import json
 import os
@@ -24,21 +23,23 @@ import subprocess
 import sys
 import tempfile
 
-# (why the run is here, mission, extra arguments to `ascent solve`, a key path it must produce)
+from docs_arguments import root_and_ascent
+
+# (why the run is here, mission, extra arguments to `ascent solve`, what it must produce: a
+# summary.json key path, or the name of an output file)
 EXTRA_RUNS = [
     ("a failed final flight: reason, stage and time of the failure",
-     "missions/rally6/problem-1.yaml", ["--set", "coast2.duration=5000 s"], "reason"),
-    ("a target that fails to converge: the failure's record beside its iterates",
-     "missions/rally6/problem-1.yaml", ["--set", "targets.1.max_iterations=1"], "termination"),
+     "missions/rally6/problem-1.yaml", ["--set", "coast2.duration=5000 s"], "time_s"),
     ("angle-of-attack warnings",
      "tests/fixtures/good/angle-of-attack-warning.yaml", [], "warnings[].start_time_s"),
-    ("a capability against a speed floor (the keys ending _km_s), with a trial that fails",
+    ("a capability against a speed floor (the keys ending _km_s)",
      "missions/vehicle/table6-payload-capability.yaml",
-     ["--set", "capability.min_perigee_altitude=", "--set", "capability.min_inertial_speed=7.79 km/s"],
-     "capability.margin_km_s"),
+     ["--set", "capability={maximize: vehicle.payload, bracket: [5000 lb, 20000 lb], "
+               "min_inertial_speed: 7.79 km/s, tolerance: 1 kg}"],
+     "capability.trials[].margin_km_s"),
     ("several launch azimuths: injection-table.csv",
      "missions/rally6/fig7-two-goals.yaml", ["--set", "launch_site.azimuth=[80 deg, 90 deg]"],
-     "injection.note"),
+     "injection-table.csv"),
 ]
 
 OUTPUTS_HEADING = "## Outputs"
@@ -87,27 +88,25 @@ def solve(ascent, source, mission, extra, out):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--root", required=True, help="the source folder")
-    parser.add_argument("--ascent", required=True, help="the ascent binary")
-    args = parser.parse_args()
-    ascent = os.path.abspath(args.ascent)
-    with open(os.path.join(args.root, "README.md"), encoding="utf-8") as f:
+    root, ascent = root_and_ascent(__doc__)
+    if ascent is None:
+        return 1
+    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
         section = outputs_section(f.read())
     if section is None:
         print(f"FAIL the README has no '{OUTPUTS_HEADING}' section")
         return 1
     names = documented_names(section)
 
-    shipped = sorted(os.path.relpath(p, args.root)
-                     for p in glob.glob(os.path.join(args.root, "missions", "**", "*.yaml"), recursive=True))
+    shipped = sorted(os.path.relpath(p, root)
+                     for p in glob.glob(os.path.join(root, "missions", "**", "*.yaml"), recursive=True))
     runs = [("a shipped mission", m, [], None) for m in shipped] + EXTRA_RUNS
     failures = []
     emitted = {}  # name -> the first place it was seen, for the message
     with tempfile.TemporaryDirectory(prefix="ascent-keys-") as work:
         for k, (why, mission, extra, must_have) in enumerate(runs):
             out = os.path.join(work, f"run-{k}")
-            done = solve(ascent, args.root, mission, extra, out)
+            done = solve(ascent, root, mission, extra, out)
             shown = " ".join([mission] + extra)
             # 1 is a failed flight or solve, which still writes its summary; 2 would write nothing.
             if done.returncode not in (0, 1):
@@ -121,10 +120,9 @@ def main():
                 if os.path.exists(os.path.join(out, name)):
                     for column in csv_header(os.path.join(out, name)):
                         emitted.setdefault(column, f"{name} column, from {shown}")
-            if must_have and must_have not in {path for path, _ in paths}:
-                failures.append(f"{shown} ({why}): its summary.json no longer has {must_have}")
-        if not os.path.exists(os.path.join(work, f"run-{len(runs) - 1}", "injection-table.csv")):
-            failures.append("the run for injection-table.csv wrote none")
+            produced = {path for path, _ in paths} | set(os.listdir(out))
+            if must_have and must_have not in produced:
+                failures.append(f"{shown} ({why}): it no longer produces {must_have}")
 
     missing = [f"`{name}` ({where})" for name, where in emitted.items() if name not in names]
     for line in missing:

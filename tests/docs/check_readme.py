@@ -23,13 +23,14 @@ can solve, plot and write a new mission. Checked, each a yes/no question (no tol
 Exits 1 on any failure, listing them all.
 """
 
-import argparse
 import glob
 import os
 import re
 import subprocess
 import sys
 import tempfile
+
+from docs_arguments import root_and_ascent
 
 FIRST_SCREEN = [
     "bash scripts/setup.sh && build/ascent solve missions/rally6/problem-1.yaml",
@@ -300,22 +301,17 @@ def check_commands(text, ascent, report):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--root", required=True, help="the source folder")
-    parser.add_argument("--ascent", required=True, help="the ascent binary")
-    args = parser.parse_args()
-    ascent = os.path.abspath(args.ascent)
-    if not os.access(ascent, os.X_OK):
-        print(f"FAIL --ascent {args.ascent}: not an executable file")
+    root, ascent = root_and_ascent(__doc__)
+    if ascent is None:
         return 1
-    with open(os.path.join(args.root, "README.md"), encoding="utf-8") as f:
+    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
         text = f.read()
     lines = text.splitlines()
     report = Report()
     check_first_screen(lines, report)
     check_sections(lines, report)
-    check_links(lines, args.root, report)
-    check_file_references(lines, args.root, report)
+    check_links(lines, root, report)
+    check_file_references(lines, root, report)
     check_example_mission(lines, ascent, report)
     check_commands(text, ascent, report)
     if report.failures:
