@@ -50,7 +50,8 @@ TEST(ParseOverride, NeedsAnEqualsAndAPath) {
 TEST(Overrides, ValuesAreYamlScalars) {
   EXPECT_EQ(load_with({{"burn1.duration", "130 s"}}).stages[0].duration_s, 130.0);
   EXPECT_EQ(load_with({{"burn1.duration", "\"2.5 min\""}}).stages[0].duration_s, 150.0);
-  EXPECT_EQ(load_with({{"burn1.tilt.amplitude", "-0.006"}}).stages[0].tilt->amplitude_rad_s, -0.006);
+  // (Not the tilt amplitude, which the target varies: a --set of it is an input error, below.)
+  EXPECT_EQ(load_with({{"burn1.thrust_ratio", "1.2"}}).stages[0].thrust_ratio, 1.2);
   EXPECT_EQ(load_with({{"burn1.intervals", "010"}}).stages[0].intervals, 10);
   EXPECT_EQ(load_with({{"name", "other"}}).name, "other");
   EXPECT_EQ(load_with({{"description", "yes"}}).description, "yes");
