@@ -7,6 +7,8 @@
 # docs.readme_outputs_fig7  the same for fig7.py's output, the one that needs matplotlib.
 # docs.readme               first screen, sections, links and images, the example mission solves and checks.
 # docs.images               scripts/docs/make_images.sh draws every image the README embeds, each small.
+# docs.output_keys          every summary.json key and output column the shipped missions and the runs
+#                           listed in tests/docs/check_output_keys.py emit is named in the README's Outputs.
 #
 # All run under Debian's /usr/bin/python3; only those needing matplotlib skip (77) without it, and
 # CI fails on any skip (scripts/ci/check_skips.sh).
@@ -24,8 +26,11 @@ add_test(NAME docs.readme_outputs_fig7
 add_test(NAME docs.readme
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_readme.py
           --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
+add_test(NAME docs.output_keys
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_output_keys.py
+          --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
 add_test(NAME docs.images
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/run_make_images.sh
           $<TARGET_FILE:ascent> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs/images)
-set_tests_properties(docs.mission_format docs.mission_format_tool docs.readme_outputs docs.readme_outputs_fig7 docs.readme
-  docs.images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS docs)
+set_tests_properties(docs.mission_format docs.mission_format_tool docs.readme_outputs docs.readme_outputs_fig7
+  docs.readme docs.output_keys docs.images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS docs)
