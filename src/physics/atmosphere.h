@@ -4,24 +4,27 @@
 #include <vector>
 
 #include "physics/atmosphere_profile.h"
+#include "physics/exponential_atmosphere.h"
+#include "physics/rally6_atmosphere.h"
+#include "physics/table_atmosphere.h"
+#include "physics/us1976_atmosphere.h"
 #include "settings/mission_settings.h"
 
 namespace ascent {
 
-struct AtmosphereSample {
-  double pressure_pa = 0.0;
-  double density_kg_m3 = 0.0;
-  double speed_of_sound_m_s = 0.0;  // NaN where rho = 0 (undefined)
-};
-
-// Eq. (14), (15) with Table 1 as the PDP-11/70 listing's DATA statements hold it; vacuum above
-// 140 km. Layer i covers y_f(i-1) < y <= y_f(i); the first layer also covers y <= 0.
-AtmosphereSample rally6_atmosphere(double altitude_m);
-
-AtmosphereSample vacuum_atmosphere();
-
 // The environment's model at geometric altitude h (its parameters from the environment too).
-AtmosphereSample atmosphere(const EnvironmentSettings& environment, double altitude_m);
+// Inline: it is the right-hand side's first call, and rally6's arithmetic inlines with it.
+inline AtmosphereSample atmosphere(const EnvironmentSettings& environment, double altitude_m) {
+  switch (environment.atmosphere) {
+    case AtmosphereModel::rally6: return rally6_atmosphere(altitude_m);
+    case AtmosphereModel::vacuum: return vacuum_atmosphere();
+    case AtmosphereModel::us1976: return us1976_atmosphere(altitude_m);
+    case AtmosphereModel::exponential:
+      return exponential_atmosphere(environment.exponential_atmosphere, environment.sea_level_pressure_pa, altitude_m);
+    case AtmosphereModel::table: return environment.atmosphere_table->sample(altitude_m);
+  }
+  return vacuum_atmosphere();
+}
 
 // The same with a temperature, for `ascent atmosphere`: the model's own where it has one
 // (us1976), else T = p / (rho R_air) (physics/atmosphere_profile.h); NaN in vacuum.

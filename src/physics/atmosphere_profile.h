@@ -1,12 +1,11 @@
-// What the added atmosphere models (us1976, exponential, table) return: the three numbers the
-// flight needs (the fields of AtmosphereSample in physics/atmosphere.h) plus a temperature, which
-// `ascent atmosphere` prints.
+// What atmosphere models return: the three numbers the flight needs (AtmosphereSample) and, from
+// the added models (us1976, exponential, table), the same plus a temperature, which
+// `ascent atmosphere` prints (AtmosphereProfile).
 //
 // This header includes nothing from the project on purpose, and neither do the model headers
 // built on it (us1976_atmosphere.h, exponential_atmosphere.h, table_atmosphere.h), so that
 // settings/mission_settings.h can include them to hold a model's parameters without an include
-// cycle (physics/atmosphere.h includes settings/mission_settings.h). The functions that return an
-// AtmosphereSample are declared against a forward declaration and defined in the .cpp files.
+// cycle (physics/atmosphere.h includes settings/mission_settings.h).
 #pragma once
 
 #include <cmath>
@@ -14,7 +13,13 @@
 
 namespace ascent {
 
-struct AtmosphereSample;  // physics/atmosphere.h
+struct AtmosphereSample {
+  double pressure_pa = 0.0;
+  double density_kg_m3 = 0.0;
+  double speed_of_sound_m_s = 0.0;  // NaN where rho = 0 (undefined)
+};
+
+inline AtmosphereSample vacuum_atmosphere() { return {0.0, 0.0, std::numeric_limits<double>::quiet_NaN()}; }
 
 struct AtmosphereProfile {
   double pressure_pa = 0.0;
