@@ -1,18 +1,48 @@
 #include "flight/flight_plan.h"
 
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
 namespace ascent {
+namespace {
+
+// Start times summed in flight order every time, so a flight re-started from a stored state
+// sees bit for bit the times a flight from launch sees. Each stage keeps the launch-thrust rule
+// its plan was given (make_flight_plan below): it is the integrator's, not the stage's.
+void write_stages(std::vector<PlannedStage>& planned, const std::vector<StageSettings>& stages) {
+  double start_time_s = 0.0;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const bool listing_launch_thrust = planned[i].model.listing_launch_thrust;
+    planned[i] = {make_stage_model(stages[i]), start_time_s, stages[i].duration_s, stages[i].intervals};
+    planned[i].model.listing_launch_thrust = listing_launch_thrust;
+    start_time_s += stages[i].duration_s;
+  }
+}
+
+// The same bits: -0 and +0 differ here, NaN equals NaN, so "same" can only mean "flies the same".
+bool same_bits(double a, double b) {
+  std::uint64_t x = 0, y = 0;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+bool same_model(const StageModel& a, const StageModel& b) {
+  return same_bits(a.initial_mass_kg, b.initial_mass_kg) && same_bits(a.mass_flow_kg_s, b.mass_flow_kg_s) &&
+         same_bits(a.vacuum_thrust_n, b.vacuum_thrust_n) && same_bits(a.thrust_ratio, b.thrust_ratio) &&
+         same_bits(a.reference_area_m2, b.reference_area_m2) && a.has_tilt == b.has_tilt &&
+         same_bits(a.tilt.amplitude_rad_s, b.tilt.amplitude_rad_s) && same_bits(a.tilt.start_s, b.tilt.start_s) &&
+         same_bits(a.tilt.duration_s, b.tilt.duration_s) && a.listing_launch_thrust == b.listing_launch_thrust;
+}
+
+}  // namespace
 
 FlightPlan make_flight_plan(const EnvironmentSettings& environment, const std::vector<StageSettings>& stages) {
   FlightPlan plan;
   plan.environment = environment;
-  plan.stages.reserve(stages.size());
-  // Start times summed in flight order every time, so a flight re-started from a stored state
-  // sees bit for bit the times a flight from launch sees.
-  double start_time_s = 0.0;
-  for (const StageSettings& stage : stages) {
-    plan.stages.push_back({make_stage_model(stage), start_time_s, stage.duration_s, stage.intervals});
-    start_time_s += stage.duration_s;
-  }
+  plan.stages.resize(stages.size());
+  write_stages(plan.stages, stages);
   return plan;
 }
 
@@ -25,6 +55,21 @@ FlightPlan make_flight_plan(const MissionSettings& mission, const std::vector<St
   const bool report_mesh = plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events;
   for (PlannedStage& stage : plan.stages) stage.model.listing_launch_thrust = report_mesh;
   return plan;
+}
+
+void rewrite_stages(FlightPlan& plan, const std::vector<StageSettings>& stages) {
+  if (stages.size() != plan.stages.size()) throw std::invalid_argument("rewrite_stages: the stage count changed");
+  write_stages(plan.stages, stages);
+}
+
+bool same_stages(const std::vector<PlannedStage>& a, const std::vector<PlannedStage>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!(same_model(a[i].model, b[i].model) && same_bits(a[i].start_time_s, b[i].start_time_s) &&
+          same_bits(a[i].duration_s, b[i].duration_s) && a[i].intervals == b[i].intervals))
+      return false;
+  }
+  return true;
 }
 
 }  // namespace ascent

@@ -32,4 +32,13 @@ FlightPlan make_flight_plan(const EnvironmentSettings& environment, const std::v
 // integrator and launch.
 FlightPlan make_flight_plan(const MissionSettings& mission, const std::vector<StageSettings>& stages);
 
+// The same plan with its stages made from `stages` (as many as it has; else invalid_argument),
+// in place: what a trial that changed a stage value needs, without a new plan's allocations and
+// copy of the environment. Equal to make_flight_plan of the same mission with `stages`.
+void rewrite_stages(FlightPlan& plan, const std::vector<StageSettings>& stages);
+
+// Whether two plans' stages hold the same numbers, bit for bit: with the same environment,
+// integrator and launch, such plans fly the same flight.
+bool same_stages(const std::vector<PlannedStage>& a, const std::vector<PlannedStage>& b);
+
 }  // namespace ascent

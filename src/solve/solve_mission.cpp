@@ -17,6 +17,7 @@
 #include "solve/payload_capability.h"
 #include "solve/secant.h"
 #include "solve/stage_parameter.h"
+#include "solve/trial_flights.h"
 #include "vehicle/derive_stages.h"
 
 namespace ascent {
@@ -42,13 +43,6 @@ const char* failure_words(Termination termination) {
       return "the adaptive integrator could not meet its tolerance (the step size fell to rounding)";
     default: return termination_name(termination);
   }
-}
-
-StateRecord record(const FlightPlan& plan, std::size_t stage_index, double stage_time_s, double time_s,
-                   const State& state) {
-  const StageModel& stage = plan.stages[stage_index].model;
-  return {time_s,         state.speed_m_s, state.flight_path_angle_rad, state.altitude_m, state.range_m,
-          stage.initial_mass_kg - stage.mass_flow_kg_s * stage_time_s};
 }
 
 constexpr double kStandardGravity_m_s2 = 9.80665;
@@ -161,7 +155,8 @@ std::string derive_again_for_durations(const MissionSettings& mission, const Tar
 
 // Solves one target by the secant method; on success writes the converged value into `stages`.
 bool solve_target(const MissionSettings& mission, std::size_t target_index, const StoredState& stored,
-                  std::vector<StageSettings>& stages, const SolveObservers& observers, Summary& summary) {
+                  std::vector<StageSettings>& stages, TrialFlights& flights, const SolveObservers& observers,
+                  Summary& summary) {
   const TargetSettings& target = mission.targets[target_index];
   const TargetVariable& variable = target.vary.front();
   const TargetGoal& goal = target.goals.front();
@@ -181,9 +176,7 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
       out_of_range_value = value;
       return false;
     }
-    const FlightPlan plan = make_flight_plan(mission, trial_stages);
-    const FlightOutcome outcome =
-        fly_stages(plan, stored.stage_index, target.at_stage_index, stored.state, NoFlightObserver{});
+    const FlightOutcome outcome = flights.fly(trial_stages, stored.stage_index, target.at_stage_index, stored.state);
     if (outcome.termination != Termination::ok) {
       failed_flight = outcome;
       return false;
@@ -298,7 +291,8 @@ std::string residuals_text(const TargetSettings& target, const std::vector<doubl
 // goes to the live log, the summary keeps the accepted iterates. On success writes the converged
 // values into `stages`.
 bool solve_newton_target(const MissionSettings& mission, std::size_t target_index, const StoredState& stored,
-                         std::vector<StageSettings>& stages, const SolveObservers& observers, Summary& summary) {
+                         std::vector<StageSettings>& stages, TrialFlights& flights, const SolveObservers& observers,
+                         Summary& summary) {
   const TargetSettings& target = mission.targets[target_index];
   const std::size_t n = target.vary.size();
   const std::vector<double> no_residuals(n, std::numeric_limits<double>::quiet_NaN());
@@ -336,9 +330,7 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
       report(values, no_residuals);
       return false;
     }
-    const FlightPlan plan = make_flight_plan(mission, trial_stages);
-    const FlightOutcome outcome =
-        fly_stages(plan, stored.stage_index, target.at_stage_index, stored.state, NoFlightObserver{});
+    const FlightOutcome outcome = flights.fly(trial_stages, stored.stage_index, target.at_stage_index, stored.state);
     if (outcome.termination != Termination::ok) {
       failed_flight = outcome;
       report(values, no_residuals);
@@ -424,12 +416,18 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
 
 
 // The final flight without details: the bare state, flown to the same numbers, each stage's end
-// recorded.
-void fly_final_states(const MissionSettings& mission, const std::vector<StageSettings>& stages, Summary& summary) {
+// recorded; or the last trial's, when that was this very flight (solve/trial_flights.h).
+void fly_final_states(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
+                      Summary& summary) {
+  if (const std::vector<StateRecord>* flown = flights.stage_ends_from_launch(stages)) {
+    for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, (*flown)[i]});
+    summary.final = flown->back();
+    return;
+  }
   const FlightPlan plan = make_flight_plan(mission, stages);
   std::vector<StateRecord> stage_ends(stages.size());
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const State& x) {
-    stage_ends[i] = record(plan, i, stage_time_s, time_s, x);
+    stage_ends[i] = state_record(plan, i, stage_time_s, time_s, x);
   };
   const FlightOutcome outcome = fly_stages(plan, 0, stages.size() - 1, launch_state(), observe);
   if (outcome.termination != Termination::ok) {
@@ -450,13 +448,13 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
   std::vector<StageSettings> stages = mission.stages;
 
   StoredState stored;
+  TrialFlights flights(mission, stages);
   for (std::size_t k = 0; k < mission.targets.size(); ++k) {
     const TargetSettings& target = mission.targets[k];
     std::size_t first = target.vary.front().parameter.stage_index;  // the first stage its values affect
     for (const TargetVariable& v : target.vary) first = std::min(first, v.parameter.stage_index);
     if (first > stored.stage_index) {
-      const FlightPlan plan = make_flight_plan(mission, stages);
-      const FlightOutcome outcome = fly_stages(plan, stored.stage_index, first - 1, stored.state, NoFlightObserver{});
+      const FlightOutcome outcome = flights.fly(stages, stored.stage_index, first - 1, stored.state);
       if (outcome.termination != Termination::ok) {
         fail_flight(summary, mission, outcome, fmt::format(", flying to where target {} starts", k + 1));
         return summary;
@@ -464,14 +462,14 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
       stored = {first, outcome.state};
     }
     const bool solved = target.method == TargetMethod::secant
-                            ? solve_target(mission, k, stored, stages, observers, summary)
-                            : solve_newton_target(mission, k, stored, stages, observers, summary);
+                            ? solve_target(mission, k, stored, stages, flights, observers, summary)
+                            : solve_newton_target(mission, k, stored, stages, flights, observers, summary);
     if (!solved) return summary;
   }
 
   // The final flight, from launch, with every converged value in place.
   if (!observers.final_flight_details) {
-    fly_final_states(mission, stages, summary);
+    fly_final_states(mission, stages, flights, summary);
     summary.injections = launch_site_injections(mission, summary);
     return summary;
   }
@@ -481,7 +479,7 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
   FlightEvents events;
   AngleOfAttackWatch fit_range;
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const BudgetedState& x) {
-    const StateRecord point = record(plan, i, stage_time_s, time_s, x.state);
+    const StateRecord point = state_record(plan, i, stage_time_s, time_s, x.state);
     stage_ends[i] = point;
     const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x);
     track_events(events, row, mission.stages[i].id);
