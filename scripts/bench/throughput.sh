@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's performance table: the cost of one right-hand-side evaluation, one RK4 step, one
-# converged Run 1 solve and one sweep case, in CPU time (Google Benchmark) and in instructions
-# (callgrind, which repeat exactly where time on a shared machine does not), and the ratio of the
-# sweep's throughput to the limit the bare right-hand side allows: steps x 4 x RHS cost per solve.
+# converged Run 1 solve (RK4 mesh and dopri5) and one sweep case, beside the same cases solved by a
+# tight reference loop of the same algorithm (tests/bench/reference_loop.h), in CPU time (Google
+# Benchmark) and in instructions (callgrind, which repeat exactly where time on a shared machine
+# does not), and the ratio of the sweep's throughput to the reference loop's.
 #
 #   scripts/bench/throughput.sh [--build DIR] [--min-time SECONDS] [--instructions-only] [--check RATIO]
 #
@@ -11,8 +12,8 @@
 #   --min-time SECONDS   Google Benchmark's --benchmark_min_time per repetition (default 1); of five
 #                        repetitions the fastest is kept
 #   --instructions-only  callgrind only: no timing (what ctest runs)
-#   --check RATIO        exit 1 unless the instruction-count ratio of the sweep to its RHS-bound
-#                        limit is at least RATIO (the goal is 0.8: within 20 %)
+#   --check RATIO        exit 1 unless the reference loop's instructions per case are at least
+#                        RATIO of the sweep's (the goal is 0.8: the sweep within 1/0.8 of the loop)
 set -euo pipefail
 
 build=build
@@ -56,7 +57,8 @@ PY
 read -r ir_rhs _ < <(instructions rhs 20)
 read -r ir_step _ < <(instructions step 20)
 read -r ir_solve solve_steps < <(instructions solve 10)
-read -r ir_case case_steps < <(instructions sweep 10)
+read -r ir_case case_steps < <(instructions sweep 50)
+read -r ir_reference _ < <(instructions reference 50)
 
 if [[ $timing == 1 ]]; then
   # Five repetitions, the fastest kept: on a shared machine the noise only ever adds time.
@@ -64,13 +66,11 @@ if [[ $timing == 1 ]]; then
     >"$work/bench.json" 2>"$work/bench.err"
 fi
 
-"$python" - "$work/bench.json" "$timing" "$ir_rhs" "$ir_step" "$ir_solve" "$solve_steps" "$ir_case" "$case_steps" "${check:-0}" <<'PY'
+"$python" - "$work/bench.json" "$timing" "$ir_rhs" "$ir_step" "$ir_solve" "$solve_steps" "$ir_case" "$ir_reference" "${check:-0}" <<'PY'
 import json, sys
 path, timing = sys.argv[1], sys.argv[2] == "1"
-ir_rhs, ir_step, ir_solve, solve_steps, ir_case, case_steps, check = map(float, sys.argv[3:10])
-ir_bound_solve = solve_steps * 4 * ir_rhs
-ir_bound_case = case_steps * 4 * ir_rhs
-rows = []
+ir_rhs, ir_step, ir_solve, solve_steps, ir_case, ir_reference, check = map(float, sys.argv[3:10])
+ir_ratio = ir_reference / ir_case
 if timing:
     bench = {}
     for b in json.load(open(path))["benchmarks"]:
@@ -83,28 +83,26 @@ if timing:
         b = bench[name]
         return b["cpu_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
     rhs_free, rhs = ns("BM_RightHandSide"), ns("BM_RightHandSideChained")
-    step, solve, solve_sweep = ns("BM_Rk4Step"), ns("BM_Run1Solve"), ns("BM_Run1SolveForSweep")
-    sweep = bench["BM_SweepRun1/64/process_time"]
-    per_second = sweep["items_per_second"]
-    case_ns = 1e9 / per_second
-    bound_case_ns = sweep["steps"] * 4 * rhs
+    step, solve, dopri5 = ns("BM_Rk4Step"), ns("BM_Run1Solve"), ns("BM_Run1Dopri5Solve")
+    sweep = bench["BM_SweepRun1/64/process_time"]["items_per_second"]
+    reference = bench["BM_ReferenceLoopRun1/64"]["items_per_second"]
     print("| figure | CPU time | instructions |")
     print("|---|---:|---:|")
     print(f"| one right-hand-side evaluation, each waiting for the last (as in RK4) | {rhs:.0f} ns | {ir_rhs:.0f} |")
     print(f"| one right-hand-side evaluation, independent calls overlapped | {rhs_free:.0f} ns | {ir_rhs:.0f} |")
-    print(f"| one RK4 step (4 RHS + arithmetic) | {step:.0f} ns | {ir_step:.0f} |")
-    print(f"| one converged Run 1 solve, as `solve` ({solve_steps:.0f} steps) | {solve / 1e3:.0f} µs | |")
-    print(f"| one converged Run 1 solve, as a sweep case | {solve_sweep / 1e3:.0f} µs | {ir_solve / 1e6:.3f} M |")
-    print(f"| one sweep case (row included), 1 worker | {case_ns / 1e3:.0f} µs | {ir_case / 1e6:.3f} M |")
-    print(f"| RHS-bound limit per case: steps × 4 × RHS ({sweep['steps']:.0f} steps) | {bound_case_ns / 1e3:.0f} µs | {ir_bound_case / 1e6:.3f} M |")
-    print(f"| **sweep throughput** | **{per_second:.0f} solves/s/core** | |")
-    print(f"| **ratio to the RHS-bound limit** | **{bound_case_ns / case_ns:.2f}** | **{ir_bound_case / ir_case:.3f}** |")
+    print(f"| one RK4 step (4 RHS + arithmetic): {1e9 / step / 1e6:.2f} M steps/s | {step:.0f} ns | {ir_step:.0f} |")
+    print(f"| one converged Run 1 solve, as `solve` (RK4 mesh, trajectory and budget) | {solve / 1e3:.0f} µs | |")
+    print(f"| Run 1 with dopri5 (`problem-1-dopri5.yaml`), as `solve` | {dopri5 / 1e6:.2f} ms | |")
+    print(f"| one sweep case (row included), 1 worker | {1e6 / sweep:.0f} µs | {ir_case / 1e6:.3f} M |")
+    print(f"| the same case in the reference loop | {1e6 / reference:.0f} µs | {ir_reference / 1e6:.3f} M |")
+    print(f"| **sweep throughput, 1 worker** | **{sweep:.0f} solves/s** | |")
+    print(f"| **reference loop** | **{reference:.0f} solves/s** | |")
+    print(f"| **ratio sweep / reference loop** | **{sweep / reference:.2f}** | **{ir_ratio:.3f}** |")
 else:
-    print(f"instructions: RHS {ir_rhs:.0f}, RK4 step {ir_step:.0f}, Run 1 solve {ir_solve:.0f} ({solve_steps:.0f} steps, "
-          f"RHS-bound {ir_bound_solve:.0f}, ratio {ir_bound_solve / ir_solve:.3f}), sweep case {ir_case:.0f} "
-          f"(RHS-bound {ir_bound_case:.0f}, ratio {ir_bound_case / ir_case:.3f})")
-if check > 0 and ir_bound_case / ir_case < check:
-    print(f"FAIL: the sweep's instruction count is {ir_bound_case / ir_case:.3f} of its RHS-bound limit, below {check}",
-          file=sys.stderr)
+    print(f"instructions: RHS {ir_rhs:.0f}, RK4 step {ir_step:.0f}, Run 1 solve {ir_solve:.0f}, sweep case "
+          f"{ir_case:.0f}, reference loop case {ir_reference:.0f}, ratio {ir_ratio:.3f}")
+if check > 0 and ir_ratio < check:
+    print(f"FAIL: a sweep case costs {ir_case:.0f} instructions, the reference loop's {ir_reference:.0f}: "
+          f"ratio {ir_ratio:.3f}, below {check}", file=sys.stderr)
     sys.exit(1)
 PY

@@ -1,16 +1,16 @@
 // Throughput benchmarks (Google Benchmark) on Run 1 of Appendix D; see run1_workload.h. Not
-// correctness tests: ctest only smoke-runs them (--benchmark_min_time=0.01) so they cannot rot.
-// scripts/bench/throughput.sh runs them for real, with callgrind beside them, and prints the
-// README's table. Counters:
-//   steps      RK4 steps per converged solve (trials and the final flight)
-//   rhs_bound  the solve time the right-hand side alone would take, steps x 4 x RHS time, is
-//              computed by the script from BM_RightHandSide; here each solve reports its steps.
+// correctness tests: ctest only smoke-runs them (--benchmark_min_time=0.01) so they cannot rot,
+// except that the reference loop's benchmark fails (SkipWithError) when the loop's answers are not
+// ascent's bit for bit. scripts/bench/throughput.sh runs them for real, with callgrind beside
+// them, and prints the README's table. Counter: steps, the RK4 steps of one `solve` of Run 1
+// (trials and the final flight).
 #include <benchmark/benchmark.h>
 
 #include <atomic>
 
 #include "integrate/rk4.h"
 #include "physics/equations_of_motion.h"
+#include "reference_loop.h"
 #include "run1_workload.h"
 #include "solve/solve_mission.h"
 #include "sweep/case_runner.h"
@@ -81,12 +81,6 @@ void BM_SweepRun1(benchmark::State& state) {
   const std::uint64_t cases = static_cast<std::uint64_t>(state.range(0));
   const sweep::SweepPlan plan = run1_sweep_plan(w.mission, cases);
   std::atomic<bool> stop{false};
-  std::uint64_t steps = 0;  // over all cases, for the counter
-  for (std::uint64_t c = 1; c <= cases; ++c) {
-    MissionSettings m = w.mission;
-    m.stages[0].duration_s = plan.columns[0].point(c - 1);
-    steps += steps_of_solve(m, solve_mission(m));
-  }
   std::uint64_t bytes = 0;
   for (auto _ : state) {
     stop = false;
@@ -99,10 +93,38 @@ void BM_SweepRun1(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(bytes);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cases));
-  state.counters["steps"] = static_cast<double>(steps) / static_cast<double>(cases);
 }
 // Process CPU time: the cases run on a worker thread, not the one timing them.
 BENCHMARK(BM_SweepRun1)->Arg(64)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+
+// The same cases solved by the reference loop (reference_loop.h): the yardstick of the sweep's
+// throughput. Before timing, every case's answer is checked against ascent's own solve of it, bit
+// for bit: a yardstick that computed something else would measure nothing.
+void BM_ReferenceLoopRun1(benchmark::State& state) {
+  const Run1Workload& w = run1_workload();
+  const std::uint64_t cases = static_cast<std::uint64_t>(state.range(0));
+  const sweep::SweepPlan plan = run1_sweep_plan(w.mission, cases);
+  const ReferenceProblem problem = reference_problem(w.mission);
+  if (const std::string mismatch = reference_mismatch(w.mission, plan); !mismatch.empty()) {
+    state.SkipWithError(mismatch.c_str());
+    return;
+  }
+  double sink = 0.0;
+  for (auto _ : state) {
+    for (std::uint64_t c = 0; c < cases; ++c) sink += reference_solve(problem, plan.columns[0].point(c)).amplitude_rad_s;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cases));
+}
+BENCHMARK(BM_ReferenceLoopRun1)->Arg(64)->Unit(benchmark::kMillisecond);
+
+// Run 1 with the adaptive integrator (missions/rally6/problem-1-dopri5.yaml), as `solve` does it.
+void BM_Run1Dopri5Solve(benchmark::State& state) {
+  const MissionSettings& mission = run1_dopri5_mission();
+  for (auto _ : state) benchmark::DoNotOptimize(solve_mission(mission));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Run1Dopri5Solve)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ascent::bench

@@ -7,7 +7,9 @@
 //   step    every RK4 step of it, COUNT passes
 //   solve   COUNT converged Run 1 solves as a sweep does them (final flight: stage ends only)
 //   sweep   COUNT cases of the Run 1 sweep (run1_workload.h) on one worker thread, rows included
-// It prints what a pass holds, so the script can divide: "calls_per_pass N", "steps_per_item N".
+//   reference  the same COUNT cases solved by the reference loop (reference_loop.h)
+// It prints what a pass holds, so the script can divide: "calls_per_pass N", and for solve the RK4
+// steps of one, "steps_per_item N".
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +24,7 @@
 
 #include "integrate/rk4.h"
 #include "physics/equations_of_motion.h"
+#include "reference_loop.h"
 #include "run1_workload.h"
 #include "solve/solve_mission.h"
 #include "sweep/case_runner.h"
@@ -75,11 +78,20 @@ double sweep_cases(const Run1Workload& w, const sweep::SweepPlan& plan, long cou
   return bytes;
 }
 
+double reference_cases(const Run1Workload& w, const sweep::SweepPlan& plan, long count) {
+  const ReferenceProblem problem = reference_problem(w.mission);
+  double sink = 0.0;
+  for (long c = 0; c < count; ++c) {
+    sink += reference_solve(problem, plan.columns[0].point(static_cast<std::uint64_t>(c))).amplitude_rad_s;
+  }
+  return sink;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: %s rhs|step|solve|sweep COUNT\n", argv[0]);
+    std::fprintf(stderr, "usage: %s rhs|step|solve|sweep|reference COUNT\n", argv[0]);
     return 2;
   }
   const std::string phase = argv[1];
@@ -103,15 +115,15 @@ int main(int argc, char** argv) {
     CALLGRIND_STOP_INSTRUMENTATION;
   } else if (phase == "sweep") {
     const sweep::SweepPlan plan = run1_sweep_plan(w.mission, static_cast<std::uint64_t>(count));
-    std::uint64_t steps = 0;
-    for (long c = 1; c <= count; ++c) {
-      MissionSettings m = w.mission;
-      m.stages[0].duration_s = plan.columns[0].point(static_cast<std::uint64_t>(c - 1));
-      steps += steps_of_solve(m, solve_mission(m));
-    }
-    std::printf("calls_per_pass 1\nsteps_per_item %.6g\n", static_cast<double>(steps) / static_cast<double>(count));
+    std::printf("calls_per_pass 1\n");
     CALLGRIND_START_INSTRUMENTATION;
     sink = sweep_cases(w, plan, count);
+    CALLGRIND_STOP_INSTRUMENTATION;
+  } else if (phase == "reference") {
+    const sweep::SweepPlan plan = run1_sweep_plan(w.mission, static_cast<std::uint64_t>(count));
+    std::printf("calls_per_pass 1\n");
+    CALLGRIND_START_INSTRUMENTATION;
+    sink = reference_cases(w, plan, count);
     CALLGRIND_STOP_INSTRUMENTATION;
   } else {
     std::fprintf(stderr, "unknown phase %s\n", phase.c_str());

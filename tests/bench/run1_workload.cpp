@@ -5,6 +5,7 @@
 #include "integrate/rk4.h"
 #include "loader/load_mission.h"
 #include "physics/equations_of_motion.h"
+#include "reference_loop.h"
 #include "solve/solve_mission.h"
 #include "solve/stage_parameter.h"
 
@@ -77,6 +78,33 @@ std::uint64_t steps_of_solve(const MissionSettings& mission, const Summary& summ
 sweep::SweepPlan run1_sweep_plan(const MissionSettings& mission, std::uint64_t cases) {
   const std::string vary = fmt::format("burn1.duration=119.9:{:.3f}:0.001", 119.9 + 0.001 * static_cast<double>(cases - 1));
   return sweep::make_sweep_plan(mission, {vary}, std::nullopt, 0);
+}
+
+std::string reference_mismatch(const MissionSettings& mission, const sweep::SweepPlan& plan) {
+  const ReferenceProblem problem = reference_problem(mission);
+  SolveObservers observers;
+  observers.final_flight_details = false;
+  for (std::uint64_t c = 0; c < plan.case_count; ++c) {
+    MissionSettings m = mission;
+    m.stages[0].duration_s = plan.columns[0].point(c);
+    const Summary ascent = solve_mission(m, observers);
+    const ReferenceAnswer reference = reference_solve(problem, m.stages[0].duration_s);
+    if (!ascent.ok() || !reference.converged) return fmt::format("case {}: a solve did not converge", c + 1);
+    const StateRecord& f = *ascent.final;
+    if (ascent.targets[0].values[0] != reference.amplitude_rad_s || f.speed_m_s != reference.speed_m_s ||
+        f.flight_path_angle_rad != reference.flight_path_angle_rad || f.altitude_m != reference.altitude_m ||
+        f.range_m != reference.range_m) {
+      return fmt::format("case {}: the reference loop gives amplitude {} and altitude {} m, ascent {} and {} m", c + 1,
+                         reference.amplitude_rad_s, reference.altitude_m, ascent.targets[0].values[0], f.altitude_m);
+    }
+  }
+  return "";
+}
+
+const MissionSettings& run1_dopri5_mission() {
+  static const MissionSettings mission =
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/rally6/problem-1-dopri5.yaml");
+  return mission;
 }
 
 }  // namespace ascent::bench

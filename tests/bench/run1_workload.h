@@ -52,4 +52,11 @@ std::uint64_t steps_of_solve(const MissionSettings& mission, const Summary& summ
 // case converges like Run 1 itself, in a different number of trials now and then).
 sweep::SweepPlan run1_sweep_plan(const MissionSettings& mission, std::uint64_t cases);
 
+// Empty when the reference loop (reference_loop.h) gives every case of `plan` exactly ascent's
+// answer (the tilt amplitude and the final state, bit for bit), else what differs first.
+std::string reference_mismatch(const MissionSettings& mission, const sweep::SweepPlan& plan);
+
+// Run 1 with the adaptive integrator: missions/rally6/problem-1-dopri5.yaml.
+const MissionSettings& run1_dopri5_mission();
+
 }  // namespace ascent::bench
