@@ -18,6 +18,10 @@ target_link_libraries(ascent_instruction_probe PRIVATE ascent_bench_workload)
 add_test(NAME bench.smoke COMMAND ascent_benchmarks --benchmark_min_time=0.01)
 set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300 LABELS bench)
 
+# The yardstick computes what ascent computes: every case of the benchmark's sweep, bit for bit.
+add_test(NAME bench.reference_loop_agrees COMMAND ascent_instruction_probe agree 64)
+set_tests_properties(bench.reference_loop_agrees PROPERTIES TIMEOUT 300 LABELS bench)
+
 # The throughput goal, in instructions (callgrind counts repeat exactly): a sweep case costs at
 # most 1/0.8 of what the same case costs in the reference loop.
 # Not in a sanitizer build: there the counts are the sanitizers' instrumentation, not ascent's.

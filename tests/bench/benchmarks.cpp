@@ -1,7 +1,7 @@
 // Throughput benchmarks (Google Benchmark) on Run 1 of Appendix D; see run1_workload.h. Not
-// correctness tests: ctest only smoke-runs them (--benchmark_min_time=0.01) so they cannot rot,
-// except that the reference loop's benchmark fails (SkipWithError) when the loop's answers are not
-// ascent's bit for bit. scripts/bench/throughput.sh runs them for real, with callgrind beside
+// correctness tests: ctest only smoke-runs them (--benchmark_min_time=0.01) so they cannot rot
+// (bench.reference_loop_agrees is the check that the reference loop computes ascent's answers; its
+// benchmark here only refuses to time a loop that does not). scripts/bench/throughput.sh runs them for real, with callgrind beside
 // them, and prints the README's table. Counter: steps, the RK4 steps of one `solve` of Run 1
 // (trials and the final flight).
 #include <benchmark/benchmark.h>
@@ -98,7 +98,7 @@ void BM_SweepRun1(benchmark::State& state) {
 BENCHMARK(BM_SweepRun1)->Arg(64)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // The same cases solved by the reference loop (reference_loop.h): the yardstick of the sweep's
-// throughput. Before timing, every case's answer is checked against ascent's own solve of it, bit
+// throughput. Before timing, every case's answer is compared with ascent's own solve of it, bit
 // for bit: a yardstick that computed something else would measure nothing.
 void BM_ReferenceLoopRun1(benchmark::State& state) {
   const Run1Workload& w = run1_workload();

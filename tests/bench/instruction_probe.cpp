@@ -8,6 +8,9 @@
 //   solve   COUNT converged Run 1 solves as a sweep does them (final flight: stage ends only)
 //   sweep   COUNT cases of the Run 1 sweep (run1_workload.h) on one worker thread, rows included
 //   reference  the same COUNT cases solved by the reference loop (reference_loop.h)
+//   agree   no count of anything: exits 1 unless the reference loop's answers for COUNT cases are
+//           ascent's bit for bit (ctest's bench.reference_loop_agrees), so the yardstick measures
+//           the same work
 // It prints what a pass holds, so the script can divide: "calls_per_pass N", and for solve the RK4
 // steps of one, "steps_per_item N".
 #include <atomic>
@@ -91,7 +94,7 @@ double reference_cases(const Run1Workload& w, const sweep::SweepPlan& plan, long
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: %s rhs|step|solve|sweep|reference COUNT\n", argv[0]);
+    std::fprintf(stderr, "usage: %s rhs|step|solve|sweep|reference|agree COUNT\n", argv[0]);
     return 2;
   }
   const std::string phase = argv[1];
@@ -119,6 +122,14 @@ int main(int argc, char** argv) {
     CALLGRIND_START_INSTRUMENTATION;
     sink = sweep_cases(w, plan, count);
     CALLGRIND_STOP_INSTRUMENTATION;
+  } else if (phase == "agree") {
+    const std::string mismatch = reference_mismatch(w.mission, run1_sweep_plan(w.mission, static_cast<std::uint64_t>(count)));
+    if (!mismatch.empty()) {
+      std::fprintf(stderr, "the reference loop disagrees with ascent: %s\n", mismatch.c_str());
+      return 1;
+    }
+    std::printf("the reference loop gives ascent's answers for %ld cases, bit for bit\n", count);
+    return 0;
   } else if (phase == "reference") {
     const sweep::SweepPlan plan = run1_sweep_plan(w.mission, static_cast<std::uint64_t>(count));
     std::printf("calls_per_pass 1\n");

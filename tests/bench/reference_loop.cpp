@@ -4,25 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "physics/rally6_atmosphere.h"
+
 namespace ascent::bench {
 namespace {
-
-// Table 1 (as src/physics/atmosphere.cpp holds it): y_f km, y0 km, rho0 g/cm^3, -2/(R + y0) 1/km,
-// H0 km, beta, p0 dyn/cm^2.
-struct Layer {
-  double top_km, base_km, rho0, curvature, h0, beta, p0;
-};
-constexpr Layer kTable1[] = {
-    {10, 10, 4.176e-4, -3.1308e-4, 6.4087, -2.0378e-1, 2.614e5},
-    {25, 10, 4.176e-4, -3.1308e-4, 6.4087, 2.0064e-3, 2.614e5},
-    {45, 25, 4.048e-5, -3.1235e-4, 6.4388, 6.994e-2, 2.534e4},
-    {55, 55, 5.650e-7, -3.1099e-4, 7.8707, 2.4469e-3, 4.283e2},
-    {85, 85, 9.193e-9, -3.0945e-4, 5.7235, -7.2257e-2, 5.02},
-    {90, 85, 9.193e-9, -3.0945e-4, 5.7235, 1.7711e-3, 5.02},
-    {100, 90, 3.842e-9, -3.0921e-4, 5.7323, 6.1446e-2, 2.098},
-    {120, 100, 6.642e-10, -3.0873e-4, 6.3487, 2.6826e-1, 4.005e-1},
-    {140, 120, 3.613e-11, -3.0778e-4, 10.7986, 2.3350e-1, 4.324e-2},
-};
 
 struct X {
   double v, psi, y, x;
@@ -51,13 +36,13 @@ inline X derivative(const ReferenceProblem& p, const ReferenceStage& s, double t
   // Eq. (15), sharing (H0/H)^(1/beta) between p and rho.
   double pressure_pa = 0.0, density = 0.0, sound = 0.0;
   const double y_km = z.y / 1000.0;
-  for (const Layer& l : kTable1) {
+  for (const rally6::Layer& l : rally6::kTable1) {  // Table 1's numbers, not its code
     if (y_km > l.top_km) continue;
     const double dy = y_km - l.base_km;
-    const double ratio = l.h0 / (l.h0 + l.beta * dy);
+    const double ratio = l.scale_height_km / (l.scale_height_km + l.beta * dy);
     const double p_factor = std::pow(ratio, 1.0 / l.beta);
-    density = l.rho0 / (1.0 + l.curvature * dy) * (p_factor * ratio) * 1000.0;
-    pressure_pa = l.p0 * p_factor / 10.0;
+    density = l.density_g_cm3 / (1.0 + l.curvature_per_km * dy) * (p_factor * ratio) * 1000.0;
+    pressure_pa = l.pressure_dyn_cm2 * p_factor / 10.0;
     sound = std::sqrt(1.4 * pressure_pa / density);
     break;
   }
