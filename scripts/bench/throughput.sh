@@ -57,7 +57,7 @@ PY
 read -r ir_rhs _ < <(instructions rhs 20)
 read -r ir_step _ < <(instructions step 20)
 read -r ir_solve solve_steps < <(instructions solve 10)
-read -r ir_case case_steps < <(instructions sweep 50)
+read -r ir_case _ < <(instructions sweep 50)
 read -r ir_reference _ < <(instructions reference 50)
 
 if [[ $timing == 1 ]]; then
