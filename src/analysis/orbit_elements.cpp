@@ -31,7 +31,9 @@ OrbitElements orbit_from_state(double mu_m3_s2, double radius_m, double speed_m_
     return orbit;
   }
   orbit.semi_major_axis_m = -mu_m3_s2 / (2.0 * energy);
-  orbit.apogee_radius_m = p / (1.0 - orbit.eccentricity);
+  // r_a + r_p = 2a, not p / (1 - e): a radial state (h = 0) has p = 0 and e = 1, so the latter is
+  // 0/0 there, and it loses digits to the cancellation in 1 - e on any nearly radial one.
+  orbit.apogee_radius_m = 2.0 * orbit.semi_major_axis_m - orbit.perigee_radius_m;
   orbit.period_s = 2.0 * M_PI * std::sqrt(std::pow(orbit.semi_major_axis_m, 3) / mu_m3_s2);
   orbit.kind = orbit.perigee_radius_m < surface_radius_m ? OrbitKind::suborbital : OrbitKind::closed;
   return orbit;

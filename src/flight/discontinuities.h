@@ -5,8 +5,9 @@
 //  * state events: the atmosphere's layer edges (altitude, physics/atmosphere.h
 //    atmosphere_edges_m) and the aerodynamic branch points (Mach, physics/aerodynamics.h
 //    aerodynamic_branch_mach), crossed in either direction; an altitude-triggered pitch-over
-//    (rising, stops the integration so the flight loop can set psi); ground impact (altitude
-//    falling through 0, stops it).
+//    (rising, stops the integration so the flight loop can set psi); the apex of a vertical
+//    flight (speed falling through 0, stops it so the flight loop can turn the velocity,
+//    flight/apex.h); ground impact (altitude falling through 0, stops it).
 #pragma once
 
 #include <algorithm>
@@ -30,7 +31,19 @@ struct FlightEventList {
   std::vector<Event<X>> events;
   std::size_t ground_impact = none;  // indices into `events`
   std::size_t pitch_over = none;
+  std::size_t apex = none;
 };
+
+// The two events that stop any flight, the report's fixed mesh included: the apex and impact.
+template <class X>
+void add_stopping_events(FlightEventList<X>& list) {
+  list.apex = list.events.size();
+  list.events.push_back({[](double, const X& x) { return flight_state(x).speed_m_s; }, EventDirection::falling,
+                         EventAction::stop, "apex"});
+  list.ground_impact = list.events.size();
+  list.events.push_back({[](double, const X& x) { return flight_state(x).altitude_m; }, EventDirection::falling,
+                         EventAction::stop, "ground impact"});
+}
 
 // The state events of a flight under `plan` (the plan must outlive the list: the Mach events
 // read its environment). The pitch-over event is included while `pitch_over_pending`.
@@ -56,9 +69,7 @@ FlightEventList<X> flight_events(const FlightPlan& plan, bool pitch_over_pending
     list.events.push_back({[altitude](double, const X& x) { return flight_state(x).altitude_m - altitude; },
                            EventDirection::rising, EventAction::stop, "pitch-over altitude"});
   }
-  list.ground_impact = list.events.size();
-  list.events.push_back({[](double, const X& x) { return flight_state(x).altitude_m; }, EventDirection::falling,
-                         EventAction::stop, "ground impact"});
+  add_stopping_events(list);
   return list;
 }
 

@@ -20,10 +20,13 @@ FlightPlan make_flight_plan(const MissionSettings& mission, const std::vector<St
   FlightPlan plan = make_flight_plan(mission.environment, stages);
   plan.integrator = mission.integrator;
   plan.pitch_over = mission.launch.pitch_over;
-  // The report's mesh keeps the listing's launch thrust; the methods meant to converge take its
-  // limit (physics/forces.h, StageModel::listing_launch_thrust).
+  // The report's mesh in the report's atmosphere keeps the listing's launch thrust, which is
+  // what reproduces Appendix D; everything else takes its limit (physics/forces.h,
+  // StageModel::listing_launch_thrust). In another atmosphere T_vac / x is not the thrust at
+  // p(0) at all: in vacuum it is 13 % short for the whole first step.
   const bool report_mesh = plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events;
-  for (PlannedStage& stage : plan.stages) stage.model.listing_launch_thrust = report_mesh;
+  const bool listing = report_mesh && plan.environment.atmosphere == AtmosphereModel::rally6;
+  for (PlannedStage& stage : plan.stages) stage.model.listing_launch_thrust = listing;
   return plan;
 }
 

@@ -4,8 +4,10 @@
 
 #include <cstddef>
 
+#include "flight/discontinuities.h"
 #include "flight/flight_outcome.h"
 #include "flight/flight_plan.h"
+#include "flight/mesh_landing.h"
 #include "flight/pitch_over.h"
 #include "integrate/rk4.h"
 #include "physics/loss_budget.h"
@@ -15,13 +17,16 @@ namespace ascent {
 
 // See fly_stages (flight/fly.h). A pitch-over happens at the first mesh point where it is due
 // (its time or altitude reached): on this mesh its time is rounded up to a mesh point, which is
-// what the report's fixed mesh can do; split_at_events or dopri5 place it exactly.
+// what the report's fixed mesh can do; split_at_events or dopri5 place it exactly. The apex of a
+// vertical flight and ground impact are located within their step (flight/mesh_landing.h).
 template <class X, class Observer>
 FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t last, const X& start,
                           Observer&& observe, X* end) {
   FlightOutcome outcome;
   X x = start;
   std::size_t evaluations = 0;
+  FlightEventList<X> stops;
+  add_stopping_events(stops);
   for (std::size_t i = first; i <= last; ++i) {
     const PlannedStage& stage = plan.stages[i];
     const double h = stage.duration_s / stage.intervals;
@@ -38,6 +43,7 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
       ++evaluations;
       return flight_derivative(stage.model, plan.environment, t, s);
     };
+
     for (int j = 0; j < stage.intervals; ++j) {
       const double t = j * h;
       const double t_next = j + 1 == stage.intervals ? stage.duration_s : (j + 1) * h;
@@ -48,7 +54,7 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
         outcome.state = flight_state(x);
         return outcome;
       }
-      const X next = rk4_step(rhs, t, x, h);
+      X next = rk4_step(rhs, t, x, h);
       outcome.counts.rhs_evaluations = evaluations;
       if (!is_finite(flight_state(next))) {
         outcome.termination = Termination::non_finite_state;
@@ -56,11 +62,19 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
         outcome.state = flight_state(x);
         return outcome;
       }
-      if (flight_state(next).altitude_m < 0.0) {
-        outcome.termination = Termination::ground_impact;
-        outcome.time_s = stage.start_time_s + t_next;
-        outcome.state = flight_state(next);
-        return outcome;
+      if (flight_state(next).speed_m_s < 0.0 || flight_state(next).altitude_m < 0.0) {
+        // The step ended past the apex or below the ground: redo it landing on the crossing.
+        const auto observe_apex = [&](double at, const X& s) { observe(i, at, stage.start_time_s + at, s); };
+        const MeshLanding<X> landing = land_on_mesh_step(rhs, t, x, t_next, stops.events, stops.apex, observe_apex);
+        outcome.counts.rhs_evaluations = evaluations;
+        outcome.counts.events += landing.events;
+        if (landing.termination != Termination::ok) {
+          outcome.termination = landing.termination;
+          outcome.time_s = stage.start_time_s + landing.t;
+          outcome.state = flight_state(landing.x);
+          return outcome;
+        }
+        next = landing.x;
       }
       x = next;
       ++outcome.counts.steps;

@@ -7,7 +7,8 @@
 // time-triggered pitch-over, the stage's end) split it into segments, each integrated from edge
 // to edge, so no step straddles them; inside a segment the state events (atmosphere layer edges,
 // Mach branch points) end steps exactly on their crossings, an altitude-triggered pitch-over
-// stops the integration for the kick, and ground impact stops the flight.
+// stops the integration for the kick, the apex of a vertical flight for the turn of its velocity
+// (flight/apex.h), and ground impact stops the flight.
 //
 // dopri5 starts every stage with Hairer's starting-step estimate and carries the step size
 // across the segments and events inside it, but not from one stage to the next: a flight
@@ -19,13 +20,15 @@
 // Rows the observer sees: each stage's start, then with rk4 every mesh point, every known time
 // and every event landed on; with dopri5 every accepted step's end, or, with output_step, the
 // points k * output_step from launch inside the stage, from the dense output; then the stage's
-// end. A pitch-over is seen twice (before and after the kick) except on an output grid.
+// end. A pitch-over is seen twice (before and after the kick) except on an output grid; an apex
+// once, turned (flight/apex.h, shown_turned).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
+#include "flight/apex.h"
 #include "flight/discontinuities.h"
 #include "flight/flight_outcome.h"
 #include "flight/flight_plan.h"
@@ -105,7 +108,7 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
       return flight_derivative(stage.model, plan.environment, t, s);
     };
     auto report = [&](double t, const X& s) {
-      if (t < stage.duration_s) observe(i, t, t0 + t, s);
+      if (t < stage.duration_s) observe(i, t, t0 + t, shown_turned(s));
     };
     auto on_step = [&](const Dopri5Step<X>& s) {
       if (!on_grid) return report(s.t_end, s.x_end);
@@ -114,7 +117,7 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
         const double t = k * spacing - t0;
         if (t <= s.t_begin) continue;
         if (t > s.t_end || t >= stage.duration_s) break;
-        observe(i, t, k * spacing, t == s.t_end ? s.x_end : s.dense(t));
+        observe(i, t, k * spacing, shown_turned(t == s.t_end ? s.x_end : s.dense(t)));
       }
     };
     const auto finite = [](const X& s) { return is_finite(flight_state(s)); };
@@ -152,6 +155,8 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
         if (!stopped) continue;
         for (const EventHit& hit : hits)
           if (hit.time == t && hit.index == list.ground_impact) return fail(Termination::ground_impact, t0 + t, flight_state(x));
+        for (const EventHit& hit : hits)
+          if (hit.time == t && hit.index == list.apex) turn_at_apex(x);
         for (const EventHit& hit : hits)
           if (hit.time == t && hit.index == list.pitch_over && pitch_over_if_due(plan.pitch_over, t0 + t, x) && !on_grid)
             observe(i, t, t0 + t, x);

@@ -239,14 +239,17 @@ const BlockSpec& stage_block() {
                      "the propellant left, M_p / mass flow.")
                 .defaults_by("required, but for a burn of a vehicle stage"),
             quantity("initial_mass", Kind::mass,
-                     "Mass when this stage of motion begins. With a vehicle block it is derived (payload, the stages "
-                     "attached, less the propellant burnt); if given, it must agree.")
+                     "Mass when this stage of motion begins: at most the mass the stage before it ends with (staging "
+                     "drops mass, it never adds any; 1e-9 relative is forgiven for unit rounding). With a vehicle "
+                     "block it is derived (payload, the stages attached, less the propellant burnt); if given, it must "
+                     "agree.")
                 .defaults_by("required without a vehicle block"),
             quantity("mass_flow", Kind::mass_flow,
                      "Propellant mass flow; 0 for a coast. With a vehicle block: derived (if given, it must agree).")
                 .defaults_to(0.0),
             quantity("vacuum_thrust", Kind::force,
-                     "Thrust in vacuum; 0 for a coast. With a vehicle block: derived (if given, it must agree).")
+                     "Thrust in vacuum; 0 for a coast. Thrust needs a mass flow above 0. With a vehicle block: derived "
+                     "(if given, it must agree).")
                 .defaults_to(0.0),
             quantity("thrust_ratio", Kind::dimensionless,
                      "Vacuum over sea-level thrust, x of Eq. (5). With a vehicle block: the burning stage's, for a "

@@ -7,6 +7,7 @@
 #include "loader/bind.h"
 #include "loader/block_reader.h"
 #include "loader/value_checks.h"
+#include "settings/staging_mass.h"
 #include "vehicle/derive_stages.h"
 
 namespace ascent::loader {
@@ -85,7 +86,30 @@ class Checker {
                fmt::format("a mass flow below {} (initial_mass / duration), so that mass stays positive through the stage",
                            amount(s.initial_mass_kg / s.duration_s, Kind::mass_flow)));
     }
+    if (s.vacuum_thrust_n > 0.0 && !(s.mass_flow_kg_s > 0.0)) {
+      // Thrust from no propellant: an infinite exhaust speed, which the rocket equation and the
+      // flight would each read their own way.
+      fail_key(r, "vacuum_thrust",
+               shown(r, "vacuum_thrust", s.vacuum_thrust_n, Kind::force) +
+                   fmt::format(" with a mass flow of {}", shown(r, "mass_flow", s.mass_flow_kg_s, Kind::mass_flow)),
+               "a burn with a mass flow greater than 0 (thrust comes from propellant), or a coast: vacuum_thrust 0");
+    }
+    if (i > 0) staging_mass(i, r);
     if (s.tilt) tilt(r.block("tilt"), s, stage_start_s);
+  }
+
+  // A stage of motion begins with at most the mass the one before it ended with: staging drops
+  // mass, it never adds any.
+  void staging_mass(std::size_t i, const BlockReader& r) const {
+    const double growth_kg = staging_mass_growth_kg(m_.stages, i);
+    if (growth_kg == 0.0) return;
+    const StageSettings& before = m_.stages[i - 1];
+    const double end_kg = stage_end_mass_kg(before);
+    fail_key(r, "initial_mass",
+             shown(r, "initial_mass", m_.stages[i].initial_mass_kg, Kind::mass) +
+                 fmt::format(" ({} more than {} ends with)", amount(growth_kg, Kind::mass), before.id),
+             fmt::format("an initial mass of at most {}, the mass at the end of {}: mass does not grow at staging",
+                         amount(end_kg, Kind::mass), before.id));
   }
 
   static void tilt(const BlockReader& r, const StageSettings& s, double stage_start_s) {

@@ -19,7 +19,8 @@ State state_derivative(const EnvironmentSettings& environment, const State& stat
 
   // cos(psi) as sin(pi/2 - psi), as the PDP-11/70 version does: exactly 0 in the vertical rise,
   // which is an unstable equilibrium of Eq. (17) that cos() of the double nearest pi/2 would seed.
-  const double cos_psi = std::sin(M_PI / 2.0 - psi);
+  // The fall after an apex (psi = -pi/2, flight/apex.h) is vertical too, and sin(pi) is not 0.
+  const double cos_psi = psi == -M_PI / 2.0 ? 0.0 : std::sin(M_PI / 2.0 - psi);
   // Eq. (17), PSINCR.
   d.flight_path_angle_rad = -(gravity / v - v / r) * cos_psi +
                             (forces.thrust_n + forces.lift_per_sin_alpha_n) * std::sin(alpha) / (forces.mass_kg * v);

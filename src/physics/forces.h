@@ -17,7 +17,7 @@ struct StageModel {
   bool has_tilt = false;
   TiltSettings tilt;
   // The thrust at v = 0 exactly (the launch branch). true: the listing's sea-level thrust
-  // T_vac / x, what the report's fixed mesh flies. false: Eq. (6) at the launch altitude's
+  // T_vac / x, what the report's fixed mesh flies in the report's atmosphere. false: Eq. (6) at the launch altitude's
   // pressure, the limit of the thrust as v -> 0+, so the right-hand side has no jump at lift-off
   // (the two differ by (x - 1)/x (1 - p(0)/p_sl) T_vac: 6e-7 of it with rally6's p(0) =
   // 101325.509 Pa, 13 % in vacuum). The exact solution does not depend on the value at one

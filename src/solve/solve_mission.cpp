@@ -13,6 +13,7 @@
 #include "physics/loss_budget.h"
 #include "physics/state.h"
 #include "settings/si_units.h"
+#include "settings/staging_mass.h"
 #include "solve/newton.h"
 #include "solve/payload_capability.h"
 #include "solve/secant.h"
@@ -88,14 +89,18 @@ void track_events(FlightEvents& events, const TrajectoryRow& row, const std::str
   track_peak(events.max_q_alpha_pa_rad, row.dynamic_pressure_pa * std::fabs(row.alpha_rad), row.state.time_s, stage);
 }
 
-// The rocket equation per burn, from the vacuum exhaust speed v_e = T_vac / mdot.
+// The rocket equation per burn, from the vacuum exhaust speed v_e = T_vac / mdot. Every stage with
+// thrust is a burn, as it is for the integral of T_vac / M beside it: a stage the sum skipped
+// would open a gap between the two that no step size closes. Without mass flow (which the loader
+// and the trials reject) the ideal is the equation's limit T_vac t / m0, what the integral gives.
 LossBudget loss_budget(const std::vector<StageSettings>& stages, const LossIntegrals& losses) {
   LossBudget budget;
   for (const StageSettings& stage : stages) {
-    if (!(stage.mass_flow_kg_s > 0.0 && stage.vacuum_thrust_n > 0.0)) continue;
-    const double exhaust_speed_m_s = stage.vacuum_thrust_n / stage.mass_flow_kg_s;
-    const double end_mass_kg = stage.initial_mass_kg - stage.mass_flow_kg_s * stage.duration_s;
-    const double ideal = exhaust_speed_m_s * std::log(stage.initial_mass_kg / end_mass_kg);
+    if (!(stage.vacuum_thrust_n > 0.0)) continue;
+    const double ideal =
+        stage.mass_flow_kg_s > 0.0
+            ? stage.vacuum_thrust_n / stage.mass_flow_kg_s * std::log(stage.initial_mass_kg / stage_end_mass_kg(stage))
+            : stage.vacuum_thrust_n * stage.duration_s / stage.initial_mass_kg;
     budget.burns.push_back({stage.id, ideal});
     budget.ideal_delta_v_m_s += ideal;
   }
@@ -177,6 +182,7 @@ bool solve_target(const MissionSettings& mission, std::size_t target_index, cons
     set_stage_parameter(varied, variable.parameter.field, value);
     out_of_range = stage_out_of_range(varied);
     if (out_of_range.empty()) out_of_range = derive_again_for_durations(mission, target, trial_stages);
+    if (out_of_range.empty()) out_of_range = staging_out_of_range(trial_stages);
     if (!out_of_range.empty()) {
       out_of_range_value = value;
       return false;
@@ -331,7 +337,9 @@ bool solve_newton_target(const MissionSettings& mission, std::size_t target_inde
         return false;
       }
     }
-    if (const std::string problem = derive_again_for_durations(mission, target, trial_stages); !problem.empty()) {
+    for (const std::string& problem : {derive_again_for_durations(mission, target, trial_stages),
+                                       staging_out_of_range(trial_stages)}) {
+      if (problem.empty()) continue;
       out_of_range = fmt::format("trial values ({}) are out of range: {}", values_text(target, values), problem);
       report(values, no_residuals);
       return false;

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "settings/staging_mass.h"
+
 namespace ascent {
 
 double get_stage_parameter(const StageSettings& stage, StageField field) {
@@ -50,7 +52,9 @@ std::string stage_out_of_range(const StageSettings& stage) {
   if (!finite_non_negative(stage.vacuum_thrust_n)) return fmt::format("vacuum thrust {} N is negative", stage.vacuum_thrust_n);
   if (!finite_positive(stage.thrust_ratio)) return fmt::format("thrust ratio {} is not positive", stage.thrust_ratio);
   if (!finite_non_negative(stage.diameter_m)) return fmt::format("diameter {} m is negative", stage.diameter_m);
-  const double end_mass_kg = stage.initial_mass_kg - stage.mass_flow_kg_s * stage.duration_s;
+  if (stage.vacuum_thrust_n > 0.0 && !(stage.mass_flow_kg_s > 0.0))
+    return fmt::format("vacuum thrust {} N without mass flow", stage.vacuum_thrust_n);
+  const double end_mass_kg = stage_end_mass_kg(stage);
   if (!(end_mass_kg > 0.0)) return fmt::format("mass at the end of the stage would be {} kg", end_mass_kg);
   if (stage.tilt) {
     const TiltSettings& tilt = *stage.tilt;
@@ -60,6 +64,16 @@ std::string stage_out_of_range(const StageSettings& stage) {
     if (tilt.start_s + tilt.duration_s > stage.duration_s)
       return fmt::format("tilt window ending at {} s no longer fits the stage's {} s", tilt.start_s + tilt.duration_s,
                          stage.duration_s);
+  }
+  return {};
+}
+
+std::string staging_out_of_range(const std::vector<StageSettings>& stages) {
+  for (std::size_t i = 1; i < stages.size(); ++i) {
+    const double growth_kg = staging_mass_growth_kg(stages, i);
+    if (growth_kg > 0.0)
+      return fmt::format("{} begins with {} kg, {} kg more than {} ends with", stages[i].id, stages[i].initial_mass_kg,
+                         growth_kg, stages[i - 1].id);
   }
   return {};
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "settings/mission_settings.h"
 
@@ -16,5 +17,10 @@ void set_stage_parameter(StageSettings& stage, StageField field, double value);
 
 // Empty when the stage can be flown; otherwise why not, e.g. "duration -3 s is not positive".
 std::string stage_out_of_range(const StageSettings& stage);
+
+// Empty when no stage begins heavier than the one before it ends (settings/staging_mass.h);
+// otherwise where and by how much, e.g. "coast1 begins with 61689.9 kg, 453.592 kg more than
+// burn1 ends with".
+std::string staging_out_of_range(const std::vector<StageSettings>& stages);
 
 }  // namespace ascent

@@ -272,6 +272,7 @@ std::string settings_out_of_range(const MissionSettings& mission) {
     const std::string problem = stage_out_of_range(stage);
     if (!problem.empty()) return stage.id + ": " + problem;
   }
+  if (std::string problem = staging_out_of_range(mission.stages); !problem.empty()) return problem;
   const loader::BlockSpec& environment_block = *mission_block().field("environment")->block;
   for (const EnvironmentMember& m : kEnvironment) {
     const double value = mission.environment.*m.member;

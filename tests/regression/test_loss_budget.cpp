@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "report_vehicle.h"
 #include "solve/solve_mission.h"
@@ -75,6 +76,24 @@ TEST(LossBudget, RocketEquationPerBurnByHand) {
   EXPECT_NEAR(s.budget->burns[0].ideal_delta_v_m_s, ve1 * std::log(400000.0 / 136000.0), 1e-9);
   const double ve2 = 220000 * 4.4482216152605 / (700 * 0.45359237);
   EXPECT_NEAR(s.budget->burns[1].ideal_delta_v_m_s, ve2 * std::log(120000.0 / 15000.0), 1e-9);
+}
+
+// The rocket equation's sum and the integral of T_vac / M count the same stages. Run 1 with its
+// coast given a propellant vent (mass flow, no thrust: neither counts it) and then a thrust of
+// 500 kN without mass flow (which the loader rejects, but a programmatic mission can hold; the
+// integral counts 500 kN * 10 s / 61688.6 kg = 81.05 m/s): the gap between the two stays the RK4
+// quadrature error of the burns, under the 2 m/s asserted above, in all three flights.
+TEST(Regression, RocketEquationCountsEveryStageTheIntegralCounts) {
+  for (const auto& [vent_kg_s, thrust_n] : {std::pair{0.0, 0.0}, {50.0, 0.0}, {0.0, 500e3}}) {
+    MissionSettings m = report_mission(TiltSettings{-8.06768e-3, 10, 25}, std::nullopt);
+    m.stages[1].mass_flow_kg_s = vent_kg_s;
+    m.stages[1].vacuum_thrust_n = thrust_n;
+    const Summary s = solve_mission(m);
+    ASSERT_TRUE(s.ok()) << s.reason;
+    const LossBudget& b = *s.budget;
+    EXPECT_LT(std::fabs(b.ideal_delta_v_m_s - b.integrated_ideal_m_s), 2.0)
+        << "vent " << vent_kg_s << " kg/s, thrust " << thrust_n << " N";
+  }
 }
 
 TEST(FlightEvents, PeaksLieWhereTheAtmosphereMatters) {

@@ -63,5 +63,19 @@ TEST(OrbitElements, SuborbitalAndEscapeSaidPlainly) {
   EXPECT_TRUE(std::isnan(apogee_radius_from_perigee_speed(kMu, r, 7000.0)));  // below circular
 }
 
+// A vertical climb and a state at rest have no angular momentum: p = 0, e = 1, and the apogee
+// is where the energy runs out. By hand, 2000 m/s straight up at 100 km: mu/r = 3.986012e14 /
+// 6478145 = 6.15301e7 J/kg, r_a = mu / (mu/r - v^2/2) = 3.986012e14 / 5.95301e7 = 6.69579e6 m,
+// 317.643 km up; at rest (the apex of a vertical flight) the apogee is the point itself.
+TEST(Regression, ApogeeOfAPurelyRadialStateIsWhereItsEnergyRunsOut) {
+  const double r = kRadius + 100e3;
+  const OrbitElements climb = orbit_from_state(kMu, r, 2000.0, M_PI / 2.0, kRadius);
+  EXPECT_EQ(climb.kind, OrbitKind::suborbital);
+  EXPECT_NEAR(climb.apogee_radius_m - kRadius, 317642.5, 0.1);
+  const OrbitElements at_rest = orbit_from_state(kMu, r, 0.0, M_PI / 2.0, kRadius);
+  EXPECT_NEAR(at_rest.apogee_radius_m, r, 1e-9 * r);
+  EXPECT_TRUE(std::isfinite(at_rest.period_s));
+}
+
 }  // namespace
 }  // namespace ascent

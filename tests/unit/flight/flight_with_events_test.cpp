@@ -160,6 +160,22 @@ TEST(FlightWithEvents, SplitRk4WithNothingToSplitAtIsThePlainMeshBitForBit) {
   EXPECT_EQ(plain.counts.rhs_evaluations, split.counts.rhs_evaluations);
 }
 
+// In vacuum the report's mesh launches with Eq. (6) at p(0) = 0, the vacuum thrust, and not
+// with the listing's T_vac / x, 13 % short for the whole first step (physics/forces.h): with the
+// report's thrust ratios and nothing to split at, it is then the split mesh bit for bit. Before,
+// Problem 3 in vacuum with its tilt windows on mesh points (burn1 400 steps of 0.3 s, window 9.9
+// to 35.1 s; burn2 500 steps, window 5.1 to 144.9 s) ended burn2 0.35 km below dopri5.
+TEST(Regression, ReportMeshInVacuumLaunchesWithTheVacuumThrust) {
+  MissionSettings m = ascent::testing::report_mission(std::nullopt, std::nullopt);
+  m.environment.atmosphere = AtmosphereModel::vacuum;
+  m.environment.aerodynamics = AerodynamicsModel::none;
+  ASSERT_EQ(m.stages[0].thrust_ratio, 1.15);
+  const FlightOutcome plain = fly_stages(make_flight_plan(m, m.stages), 0, 3, launch_state(), NoFlightObserver{});
+  m.integrator = split_rk4();
+  const FlightOutcome split = fly_stages(make_flight_plan(m, m.stages), 0, 3, launch_state(), NoFlightObserver{});
+  expect_bitwise(plain.state, split.state);
+}
+
 TEST(FlightWithEvents, OutputStepPutsRowsOnTheGrid) {
   const MissionSettings m = run2(dopri5(1e-10, 2.5));
   std::vector<Row> rows;

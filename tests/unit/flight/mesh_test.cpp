@@ -108,4 +108,27 @@ TEST(FlightMesh, FirstStepAgreesWithAppendixD) {
   EXPECT_LT(rows[4].state.flight_path_angle_rad, M_PI / 2.0);  // t = 12 s, tilting (C < 0)
 }
 
+// Problem 1's vehicle (Run 1's first guess, C = -0.001) with a 2000 s first coast on 5 s steps
+// falls back into the ground during the coast. The mesh used to report the first mesh point below
+// it (560 s, altitude -1.97 km); the step is now landed on altitude 0 (flight/mesh_landing.h).
+// Reference: dopri5 at 1e-12 puts the impact at 558.984 s at 1917.49 m/s. The mesh does not end
+// its steps on the atmosphere's layer edges, so it keeps its own error on the way down: measured
+// 558.938 s and 1918.19 m/s (0.05 s, 0.7 m/s); asserted 0.1 s and 2 m/s. The altitude: the
+// crossing is located to 1e-12 in time, so within 1e-6 m of 0.
+TEST(Regression, MeshGroundImpactIsLocatedAtAltitudeZero) {
+  MissionSettings m = ascent::testing::report_mission(TiltSettings{-0.001, 10.0, 25.0}, std::nullopt);
+  m.stages[1].duration_s = 2000.0;
+  m.stages[1].intervals = 400;
+  std::vector<double> row_times;
+  const FlightOutcome o = fly_stages(make_flight_plan(m, m.stages), 0, 1, launch_state(),
+                                     [&](std::size_t, double, double t, const State&) { row_times.push_back(t); });
+  ASSERT_EQ(o.termination, Termination::ground_impact);
+  EXPECT_EQ(o.stage_index, 1u);
+  EXPECT_LE(o.state.altitude_m, 0.0);
+  EXPECT_GT(o.state.altitude_m, -1e-6);
+  EXPECT_NEAR(o.time_s, 558.984, 0.1);
+  EXPECT_NEAR(o.state.speed_m_s, 1917.49, 2.0);
+  EXPECT_LT(row_times.back(), o.time_s);  // the last row is the last mesh point above ground
+}
+
 }  // namespace

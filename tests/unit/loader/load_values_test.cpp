@@ -128,7 +128,7 @@ TEST(LoadValues, EveryKeyInOtherUnits) {
   EXPECT_EQ(m.stages[0].vacuum_thrust_n, 665000.0 * kPoundForce);
   EXPECT_EQ(m.stages[0].diameter_m, 9.84 * 0.3048);
   EXPECT_EQ(m.stages[0].tilt->amplitude_rad_s, -0.0573 * (3.14159265358979323846 / 180.0));
-  EXPECT_EQ(m.stages[1].initial_mass_kg, 61689.0);
+  EXPECT_EQ(m.stages[1].initial_mass_kg, 61688.5);
   EXPECT_EQ(m.stages[2].diameter_m, 3.0);
   EXPECT_EQ(m.stages[2].tilt->start_s, 5.0);
   const TargetSettings& second = m.targets[1];
