@@ -6,7 +6,8 @@ description: >-
   and the final coast runs to the apogee. With nothing but gravity acting, the coast to psi = 0
   must last exactly Kepler's time to the apsis from the burnout state; the regression suite
   computes that time analytically and compares. Expected values are this program's (regression
-  guard, 1e-6 relative).
+  guard, 1e-6 relative), since issue 11 with the launch thrust of Eq. (6) at p(0) = 0, the vacuum
+  thrust, where the listing's T_vac / x ran the first 3 s step 13 % short (29 km lower here).
 environment:
   atmosphere: vacuum
   aerodynamics: none
@@ -50,9 +51,9 @@ targets:
 
 expect:
   targets:
-    - {value: 559.90772 s, rel_tolerance: 1e-6}
+    - {value: 579.88316 s, rel_tolerance: 1e-6}
   final:
-    speed: {value: 6.699287 km/s, rel_tolerance: 1e-6}
+    speed: {value: 6.659078 km/s, rel_tolerance: 1e-6}
     flight_path_angle: {value: 0, tolerance: 1e-9}
-    altitude: {value: 603.5591 km, rel_tolerance: 1e-6}
-    range: {value: 3968.662 km, rel_tolerance: 1e-6}
+    altitude: {value: 632.6031 km, rel_tolerance: 1e-6}
+    range: {value: 4063.154 km, rel_tolerance: 1e-6}

@@ -72,7 +72,7 @@ std::string staging_out_of_range(const std::vector<StageSettings>& stages) {
   for (std::size_t i = 1; i < stages.size(); ++i) {
     const double growth_kg = staging_mass_growth_kg(stages, i);
     if (growth_kg > 0.0)
-      return fmt::format("{} begins with {} kg, {} kg more than {} ends with", stages[i].id, stages[i].initial_mass_kg,
+      return fmt::format("{} begins with {:.6g} kg, {:.6g} kg more than {} ends with", stages[i].id, stages[i].initial_mass_kg,
                          growth_kg, stages[i - 1].id);
   }
   return {};

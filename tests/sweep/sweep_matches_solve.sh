@@ -7,10 +7,10 @@
 # shellcheck source=../cli/lib.sh
 source "$(dirname "$0")/../cli/lib.sh"
 
-durations=(118 119.5 121)
+durations=(117 118 119.5)
 radii=("6378.145 km" "6390 km")
 
-run sweep "$ASCENT" sweep "$PROBLEM1" --vary "burn1.duration=118 s,119.5 s,121 s" \
+run sweep "$ASCENT" sweep "$PROBLEM1" --vary "burn1.duration=117 s,118 s,119.5 s" \
   --vary "environment.earth_radius=6378.145 km,6390 km" --jobs 2
 expect_status sweep 0
 [[ ! -s $SCRATCH/sweep.err ]] || fail "an all-ok sweep wrote to stderr: $(err sweep)"

@@ -6,7 +6,7 @@
 # shellcheck source=../cli/lib.sh
 source "$(dirname "$0")/../cli/lib.sh"
 
-args=(sweep "$PROBLEM1" --vary "burn1.duration=118:122:1" --jobs 2)
+args=(sweep "$PROBLEM1" --vary "burn1.duration=116:120:1" --jobs 2)
 run plain "$ASCENT" "${args[@]}" --out "$SCRATCH/plain.csv"
 expect_status plain 0
 [[ ! -s $SCRATCH/plain.err ]] || fail "progress written to a stderr that is no terminal: $(err plain)"

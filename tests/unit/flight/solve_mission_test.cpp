@@ -124,4 +124,20 @@ TEST(FlightSolveMission, ConvergedResidualIsTheFinalFlightsGoalResidualExactly) 
   EXPECT_EQ(t.iterations[1].values[0], -0.008);
 }
 
+// Trial values the loader would reject as written are out of range in a solve too, with the same
+// rule: burn1 of 122 s ends 2 s * 2200 lb/s = 1995.81 kg lighter than coast1 begins (Run 1's
+// masses meet exactly at 120 s), and burn1 without mass flow keeps its thrust from nothing.
+TEST(Regression, TrialsWhoseMassGrowsAtStagingOrThrustHasNoMassFlowAreOutOfRange) {
+  MissionSettings m = ascent::testing::report_mission(TiltSettings{-0.0080677, 10.0, 25.0}, std::nullopt);
+  m.targets = {ascent::testing::psi_target(0, StageField::duration, 118.0, 122.0)};
+  Summary s = solve_mission(m);
+  EXPECT_EQ(s.termination, Termination::parameter_out_of_range);
+  EXPECT_NE(s.reason.find("coast1 begins with 61688.6 kg, 1995.81 kg more than burn1 ends with"), std::string::npos)
+      << s.reason;
+  m.targets = {ascent::testing::psi_target(0, StageField::mass_flow, m.stages[0].mass_flow_kg_s, 0.0)};
+  s = solve_mission(m);
+  EXPECT_EQ(s.termination, Termination::parameter_out_of_range);
+  EXPECT_NE(s.reason.find("without mass flow"), std::string::npos) << s.reason;
+}
+
 }  // namespace

@@ -4,7 +4,8 @@
 // values and final state bit for bit (the contract: a shell loop of `solve --set` and a sweep give
 // the same converged values), so the reference is computed that way here and compared with ==.
 // Failures: a tilt window that no longer fits its stage, mass exhausted, a secant that runs out of
-// updates, each a failed outcome with its reason (stage_out_of_range's and the solve's own words).
+// updates, a stage that begins heavier than the one before it ends, each a failed outcome with its
+// reason (stage_out_of_range's, staging_out_of_range's and the solve's own words).
 // The vehicle form: a burn's duration derives the later stages' masses again, as --set does.
 // Allocation: the case's heap allocations are counted with the step count multiplied by ten and
 // the trial count unchanged; they must be equal (nothing is allocated per step).
@@ -138,6 +139,19 @@ TEST(CaseRunner, FailuresAreOutcomesWithTheirReasons) {
             std::string::npos);
   // Case 6 is Run 1 itself and converges; the failures before it left nothing behind.
   EXPECT_TRUE(runner.solve(6).ok) << runner.outcome().reason;
+}
+
+// Problem 1's burn1 ends with exactly coast1's initial mass (136000 lb), so each second more of
+// burn1 at 2200 lb/s has coast1 begin 2200 lb = 997.903 kg heavier than burn1 ends: a failed row
+// saying by how much, not a flight of a vehicle that gained mass. A shorter burn is a drop, fine.
+TEST(Regression, SweepCaseWhoseMassGrowsAtStagingIsAFailedRow) {
+  const MissionSettings run1 = report_mission("problem-1");
+  const SweepPlan plan = make_sweep_plan(run1, {"burn1.duration=121 s,119 s"}, std::nullopt, 0);
+  std::atomic<bool> stop{false};
+  CaseRunner runner(run1, plan, stop);
+  EXPECT_FALSE(runner.solve(1).ok);
+  EXPECT_EQ(runner.outcome().reason, "coast1 begins with 61688.6 kg, 997.903 kg more than burn1 ends with");
+  EXPECT_TRUE(runner.solve(2).ok) << runner.outcome().reason;
 }
 
 TEST(CaseRunner, AbandonsACaseWhenTheSweepStops) {
