@@ -3,16 +3,29 @@
 // back. Eq. (16) - (20) describe the fall with v >= 0 and psi = -pi/2; carried on past the apex
 // with v < 0 and psi = pi/2 they would keep subtracting D/M, so drag would push the falling vehicle
 // down instead of holding it back. The flight loops locate v = 0 (falling) as a stopping event and
-// turn the velocity there; a flight off the vertical never reaches v = 0 (its horizontal speed
-// remains), and launch (v = 0 on the ground, rising) is no crossing.
+// turn the velocity there; launch (v = 0 on the ground, rising) is no crossing.
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "physics/loss_budget.h"
 #include "physics/state.h"
 
 namespace ascent {
+
+// Only a vertical flight reaches v = 0: any other keeps its horizontal speed. Off the vertical
+// the apex event has no side (NaN), so a coarse step that overshoots to v < 0 there is not taken
+// for an apex, and a turn, which would send the vehicle back the way it came, never happens
+// there. 1e-9 rad forgives what an interpolant between two exactly vertical states rounds to.
+inline bool is_vertical(const State& s) { return std::fabs(std::fabs(s.flight_path_angle_rad) - M_PI / 2.0) <= 1e-9; }
+
+inline double apex_event_value(const State& s) {
+  return is_vertical(s) ? s.speed_m_s : std::numeric_limits<double>::quiet_NaN();
+}
+
+// A state the integrator hands back just past an apex.
+inline bool past_apex(const State& s) { return s.speed_m_s < 0.0 && is_vertical(s); }
 
 // The velocity vector through zero: the speed keeps its size, the direction reverses (psi - pi,
 // or psi + pi below the horizontal), which is -pi/2 exactly from pi/2. The event lands just past
@@ -27,7 +40,7 @@ inline void turn_at_apex(BudgetedState& x) { turn_at_apex(x.state); }
 // soon as the integrator hands it back, already turned, so no row shows a negative speed.
 template <class X>
 X shown_turned(const X& x) {
-  if (!(flight_state(x).speed_m_s < 0.0)) return x;
+  if (!past_apex(flight_state(x))) return x;
   X turned = x;
   turn_at_apex(turned);
   return turned;

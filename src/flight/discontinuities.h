@@ -16,6 +16,7 @@
 #include <limits>
 #include <vector>
 
+#include "flight/apex.h"
 #include "flight/flight_plan.h"
 #include "flight/pitch_over.h"
 #include "integrate/event_location.h"
@@ -38,7 +39,7 @@ struct FlightEventList {
 template <class X>
 void add_stopping_events(FlightEventList<X>& list) {
   list.apex = list.events.size();
-  list.events.push_back({[](double, const X& x) { return flight_state(x).speed_m_s; }, EventDirection::falling,
+  list.events.push_back({[](double, const X& x) { return apex_event_value(flight_state(x)); }, EventDirection::falling,
                          EventAction::stop, "apex"});
   list.ground_impact = list.events.size();
   list.events.push_back({[](double, const X& x) { return flight_state(x).altitude_m; }, EventDirection::falling,

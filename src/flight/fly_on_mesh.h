@@ -62,7 +62,7 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
         outcome.state = flight_state(x);
         return outcome;
       }
-      if (flight_state(next).speed_m_s < 0.0 || flight_state(next).altitude_m < 0.0) {
+      if (past_apex(flight_state(next)) || flight_state(next).altitude_m < 0.0) {
         // The step ended past the apex or below the ground: redo it landing on the crossing.
         const auto observe_apex = [&](double at, const X& s) { observe(i, at, stage.start_time_s + at, s); };
         const MeshLanding<X> landing = land_on_mesh_step(rhs, t, x, t_next, stops.events, stops.apex, observe_apex);

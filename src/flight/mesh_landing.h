@@ -67,7 +67,7 @@ MeshLanding<X> land_on_mesh_step(const System& rhs, double t, const X& x, double
   // What the events could not see, as their sides start at 0 on the ground and at rest: a step
   // from such a point that ends below the ground, or reversed.
   if (flight_state(out.x).altitude_m < 0.0) out.termination = Termination::ground_impact;
-  else if (flight_state(out.x).speed_m_s < 0.0) turn_at_apex(out.x);
+  else if (past_apex(flight_state(out.x))) turn_at_apex(out.x);
   return out;
 }
 

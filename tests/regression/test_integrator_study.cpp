@@ -192,9 +192,9 @@ int straddling_steps(const MissionSettings& m, const std::vector<Row>& rows, dou
   const FlightPlan plan = make_flight_plan(m, m.stages);
   const FlightEventList<State> list = flight_events<State>(plan, false);
   if (m.environment.atmosphere == AtmosphereModel::rally6 && m.environment.aerodynamics == AerodynamicsModel::rally6) {
-    EXPECT_EQ(list.events.size(), 9u + 3u + 1u);  // Table 1's nine edges, three Mach points, impact
+    EXPECT_EQ(list.events.size(), 9u + 3u + 2u);  // Table 1's nine edges, three Mach points, apex, impact
   } else {
-    EXPECT_GT(list.events.size(), 1u);  // the models' edges, besides impact
+    EXPECT_GT(list.events.size(), 2u);  // the models' edges, besides apex and impact
   }
   int n = 0;
   for (std::size_t k = 1; k < rows.size(); ++k) {

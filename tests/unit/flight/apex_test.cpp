@@ -24,6 +24,7 @@
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
 #include "loader/load_mission.h"
+#include "solve/solve_mission.h"
 
 namespace {
 
@@ -119,6 +120,17 @@ TEST(Apex, LaunchIsNoApex) {
     EXPECT_EQ(o.state.flight_path_angle_rad, M_PI / 2.0) << method.name;
     EXPECT_GT(o.state.speed_m_s, 0.0) << method.name;
   }
+}
+
+// A trial of tests/fixtures/newton/two-tilts.yaml aimed at 1000 km (out of the vehicle's reach,
+// as tests/cli/newton.sh makes it) takes 15 s mesh steps that end at v < 0 far off the vertical:
+// an overshoot of the fixed step, not an apex. Taken for one, the turn sent the vehicle back the
+// way it came, the next step overshot again, and the solve never ended. The apex belongs to
+// vertical flight only (flight/apex.h, is_vertical): the solve ends as the CLI test expects.
+TEST(Regression, OvershootToNegativeSpeedOffTheVerticalIsNoApex) {
+  const MissionSettings m = load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/tests/fixtures/newton/two-tilts.yaml",
+                                              {{"targets.1.altitude", "1000 km"}});
+  EXPECT_EQ(solve_mission(m).termination, Termination::goal_missed);
 }
 
 }  // namespace

@@ -8,8 +8,11 @@
 //    gives y(10) = 1000 - 479.43 - 489.76 = +30.8 m and y(11) = 1000 - 527.37 - 592.61 = -119.98 m.
 //    Curvature (v_x^2 / r = 1.2e-3 m/s^2) and the rise of g towards the ground (+1.5e-3 m/s^2 on
 //    average) move y(11) by < 0.2 m, and RK4 with h = 1 s is exact to far better on this smooth
-//    path: so the impact is found by the step ending at flight time 11 s (stage 1, stage time 6),
-//    and the state reported, the one after that step, has y = -119.98 m within 0.5 m.
+//    path: so the impact lies in the step ending at flight time 11 s (stage 1, stage time 6), and
+//    the flight reports the state located in it at y = 0 (flight/mesh_landing.h): the projectile
+//    reaches 0 at t = (-47.943 + sqrt(47.943^2 + 2 g 1000)) / g = 10.2098 s, and energy
+//    (v^2/2 - K/r, conserved in vacuum) gives the speed there, sqrt(100^2 + 2K (1/R - 1/(R + 1000)))
+//    = 172.0276 m/s.
 //  * Mass exhausted: a burn of M0 = 1000 kg, Mdot = 3 kg/s, 400 s in 40 steps, after a 7 s coast:
 //    burnout at M0 / Mdot = 333.33 s into the stage, i.e. at 7 + 1000/3 s from launch; the flight
 //    stops before the step 330 -> 340 s (whose end would need the mass at 340 s, negative), and
@@ -18,7 +21,9 @@
 //  * The report's vehicle with burn2 stretched to 200 s: 120000 lb at 700 lb/s runs out 171.43 s
 //    into burn2, which starts at 130 s.
 // Tolerances: times are == (the burnout time is the same quotient M0 / Mdot, and the start times
-// are sums of whole seconds); the impact altitude to 0.5 m as worked out above.
+// are sums of whole seconds); the impact time to 0.01 s (the flat-Earth approximation's 0.2 m at
+// 148 m/s descent is 1.4e-3 s), the speed to 1e-3 m/s (energy is exact; RK4 on 1 s steps and the
+// located crossing keep it to ~1e-6), the altitude within 1e-6 m of 0.
 
 #include <gtest/gtest.h>
 
@@ -62,7 +67,7 @@ struct Row {
   State state;
 };
 
-TEST(FlightFailure, GroundImpactReportsStageTimeAndTheStateBelowGround) {
+TEST(FlightFailure, GroundImpactReportsStageTimeAndTheStateAtTheGround) {
   const FlightPlan plan = make_flight_plan(vacuum(), {stage("coast_a", 5.0, 5), stage("coast_b", 100.0, 100)});
   std::vector<Row> rows;
   const FlightOutcome o = fly_stages(plan, 0, 1, State{100.0, -0.5, 1000.0, 0.0},
@@ -71,8 +76,12 @@ TEST(FlightFailure, GroundImpactReportsStageTimeAndTheStateBelowGround) {
                                      });
   EXPECT_EQ(o.termination, Termination::ground_impact);
   EXPECT_EQ(o.stage_index, 1u);
-  EXPECT_EQ(o.time_s, 11.0);
-  EXPECT_NEAR(o.state.altitude_m, -119.98, 0.5);
+  EXPECT_NEAR(o.time_s, 10.2098, 0.01);
+  EXPECT_LE(o.state.altitude_m, 0.0);
+  EXPECT_GT(o.state.altitude_m, -1e-6);
+  const EnvironmentSettings env = vacuum();
+  const double k = env.gravitational_parameter_m3_s2, r = env.earth_radius_m;
+  EXPECT_NEAR(o.state.speed_m_s, std::sqrt(100.0 * 100.0 + 2.0 * k * (1.0 / r - 1.0 / (r + 1000.0))), 1e-3);
   // The observer saw stage 0 (6 rows) and stage 1 up to stage time 5 s (6 rows), all above ground.
   ASSERT_EQ(rows.size(), 12u);
   EXPECT_EQ(rows.back().stage, 1u);

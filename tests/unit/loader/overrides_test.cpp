@@ -47,8 +47,8 @@ TEST(ParseOverride, NeedsAnEqualsAndAPath) {
 }
 
 TEST(Overrides, ValuesAreYamlScalars) {
-  EXPECT_EQ(load_with({{"burn1.duration", "130 s"}}).stages[0].duration_s, 130.0);
-  EXPECT_EQ(load_with({{"burn1.duration", "\"2.5 min\""}}).stages[0].duration_s, 150.0);
+  EXPECT_EQ(load_with({{"burn1.duration", "110 s"}}).stages[0].duration_s, 110.0);
+  EXPECT_EQ(load_with({{"burn1.duration", "\"1.5 min\""}}).stages[0].duration_s, 90.0);
   EXPECT_EQ(load_with({{"burn1.tilt.amplitude", "-0.006"}}).stages[0].tilt->amplitude_rad_s, -0.006);
   EXPECT_EQ(load_with({{"burn1.intervals", "010"}}).stages[0].intervals, 10);
   EXPECT_EQ(load_with({{"name", "other"}}).name, "other");
@@ -60,7 +60,7 @@ TEST(Overrides, ValuesAreYamlScalars) {
 }
 
 TEST(Overrides, TheLastOfOnePathWins) {
-  EXPECT_EQ(load_with({{"burn1.duration", "soon"}, {"burn1.duration", "125 s"}}).stages[0].duration_s, 125.0);
+  EXPECT_EQ(load_with({{"burn1.duration", "soon"}, {"burn1.duration", "115 s"}}).stages[0].duration_s, 115.0);
 }
 
 TEST(Overrides, BlocksWithoutRequiredKeysAreImplied) {
