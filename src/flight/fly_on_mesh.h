@@ -43,7 +43,6 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
       ++evaluations;
       return flight_derivative(stage.model, plan.environment, t, s);
     };
-
     for (int j = 0; j < stage.intervals; ++j) {
       const double t = j * h;
       const double t_next = j + 1 == stage.intervals ? stage.duration_s : (j + 1) * h;
