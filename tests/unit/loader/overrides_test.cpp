@@ -48,8 +48,9 @@ TEST(ParseOverride, NeedsAnEqualsAndAPath) {
 }
 
 TEST(Overrides, ValuesAreYamlScalars) {
-  EXPECT_EQ(load_with({{"burn1.duration", "130 s"}}).stages[0].duration_s, 130.0);
-  EXPECT_EQ(load_with({{"burn1.duration", "\"2.5 min\""}}).stages[0].duration_s, 150.0);
+  // Durations of at most 120 s: a longer burn1 would end lighter than coast1 begins.
+  EXPECT_EQ(load_with({{"burn1.duration", "110 s"}}).stages[0].duration_s, 110.0);
+  EXPECT_EQ(load_with({{"burn1.duration", "\"1.5 min\""}}).stages[0].duration_s, 90.0);
   // (Not the tilt amplitude, which the target varies: a --set of it is an input error, below.)
   EXPECT_EQ(load_with({{"burn1.thrust_ratio", "1.2"}}).stages[0].thrust_ratio, 1.2);
   EXPECT_EQ(load_with({{"burn1.intervals", "010"}}).stages[0].intervals, 10);
@@ -62,7 +63,7 @@ TEST(Overrides, ValuesAreYamlScalars) {
 }
 
 TEST(Overrides, TheLastOfOnePathWins) {
-  EXPECT_EQ(load_with({{"burn1.duration", "soon"}, {"burn1.duration", "125 s"}}).stages[0].duration_s, 125.0);
+  EXPECT_EQ(load_with({{"burn1.duration", "soon"}, {"burn1.duration", "115 s"}}).stages[0].duration_s, 115.0);
 }
 
 TEST(Overrides, BlocksWithoutRequiredKeysAreImplied) {
