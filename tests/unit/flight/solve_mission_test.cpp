@@ -127,17 +127,28 @@ TEST(FlightSolveMission, ConvergedResidualIsTheFinalFlightsGoalResidualExactly) 
 // Trial values the loader would reject as written are out of range in a solve too, with the same
 // rule: burn1 of 122 s ends 2 s * 2200 lb/s = 1995.81 kg lighter than coast1 begins (Run 1's
 // masses meet exactly at 120 s), and burn1 without mass flow keeps its thrust from nothing.
+// As a first guess such a value ends the solve (there is no good trial to step back toward); as a
+// later trial it is stepped back from (solve/secant.h), and the failed trial keeps its reason.
 TEST(Regression, TrialsWhoseMassGrowsAtStagingOrThrustHasNoMassFlowAreOutOfRange) {
   MissionSettings m = ascent::testing::report_mission(TiltSettings{-0.0080677, 10.0, 25.0}, std::nullopt);
-  m.targets = {ascent::testing::psi_target(0, StageField::duration, 118.0, 122.0)};
+  m.targets = {ascent::testing::psi_target(0, StageField::duration, 122.0, 118.0)};
   Summary s = solve_mission(m);
   EXPECT_EQ(s.termination, Termination::parameter_out_of_range);
   EXPECT_NE(s.reason.find("coast1 begins with 61688.6 kg, 1995.81 kg more than burn1 ends with"), std::string::npos)
       << s.reason;
-  m.targets = {ascent::testing::psi_target(0, StageField::mass_flow, m.stages[0].mass_flow_kg_s, 0.0)};
+  m.targets = {ascent::testing::psi_target(0, StageField::mass_flow, 0.0, m.stages[0].mass_flow_kg_s)};
   s = solve_mission(m);
   EXPECT_EQ(s.termination, Termination::parameter_out_of_range);
   EXPECT_NE(s.reason.find("without mass flow"), std::string::npos) << s.reason;
+
+  m.targets = {ascent::testing::psi_target(0, StageField::duration, 118.0, 122.0)};
+  s = solve_mission(m);
+  ASSERT_FALSE(s.targets.empty());
+  ASSERT_GE(s.targets[0].iterations.size(), 2u);
+  const auto& second = s.targets[0].iterations[1];
+  EXPECT_EQ(second.values[0], 122.0);
+  EXPECT_EQ(second.failure, Termination::parameter_out_of_range);
+  EXPECT_NE(second.failure_reason.find("1995.81 kg more than burn1 ends with"), std::string::npos) << second.failure_reason;
 }
 
 }  // namespace
