@@ -51,7 +51,7 @@ inline TargetSettings psi_target(std::size_t stage_index, StageField field, doub
   t.vary = {{"", {stage_index, field}, g1, 2e-6}};
   t.second_guess = g2;
   t.at_stage_index = 3;
-  t.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
+  t.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6, {}}};
   return t;
 }
 

@@ -76,7 +76,7 @@ TEST(TwoGoalFig7, TheSecantOnBurn2LandsOnTheSamePoint) {
   secant.vary = {{"burn2.tilt.amplitude", {2, StageField::tilt_amplitude}, -0.01, 2e-6}};
   secant.second_guess = -0.008;
   secant.at_stage_index = 3;
-  secant.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
+  secant.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6, {}}};
   m.targets = {secant};
   m.expect.reset();
   const Summary s = solve_mission(m);

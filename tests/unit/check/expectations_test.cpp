@@ -23,7 +23,7 @@ MissionSettings mission() {
   m.stages[1].id = "coast1";
   TargetSettings target;
   target.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, 0.0, 2e-6}};
-  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
+  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6, {}}};
   m.targets = {target};
   return m;
 }

@@ -20,7 +20,7 @@ MissionSettings mission() {
   t.method = TargetMethod::newton;
   t.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, -0.006, 1e-9},
             {"burn2.tilt.amplitude", {1, StageField::tilt_amplitude}, -0.007, 1e-9}};
-  t.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}, {GoalKind::altitude, 185200.0, 1.0}};
+  t.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6, {}}, {GoalKind::altitude, 185200.0, 1.0, {}}};
   m.targets = {t};
   return m;
 }

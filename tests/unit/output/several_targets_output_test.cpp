@@ -23,7 +23,7 @@ MissionSettings two_goal_mission() {
   t.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, -0.006, 1e-9},
             {"burn2.duration", {1, StageField::duration}, 150.0, 1e-6}};
   t.at_stage_index = 1;
-  t.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}, {GoalKind::altitude, 185200.0, 1.0}};
+  t.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6, {}}, {GoalKind::altitude, 185200.0, 1.0, {}}};
   m.targets = {t};
   return m;
 }

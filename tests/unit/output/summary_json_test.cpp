@@ -34,7 +34,7 @@ MissionSettings two_stage_mission() {
   TargetSettings target;
   target.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, -0.001, 2e-6}};
   target.second_guess = -0.005;
-  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
+  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6, {}}};
   target.at_stage_index = 1;
   mission.targets = {target};
   return mission;

@@ -31,7 +31,7 @@ MissionSettings mission_with_one_target() {
   TargetSettings target;
   target.vary = {{"burn1.tilt.amplitude", {0, StageField::tilt_amplitude}, 0.0, 2e-6}};
   target.at_stage_index = 1;
-  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6}};
+  target.goals = {{GoalKind::flight_path_angle, 0.0, 1e-6, {}}};
   mission.targets = {target};
   return mission;
 }

@@ -27,7 +27,7 @@ TEST(VehicleDurationTarget, TrialsDeriveTheLaterStagesAgain) {
   t.second_guess = 110.0;
   t.vary[0].tolerance = 1e-9;
   t.at_stage_index = 1;  // the end of coast1
-  t.goals = {{GoalKind::altitude, 40e3, 1e-3}};
+  t.goals = {{GoalKind::altitude, 40e3, 1e-3, {}}};
   const Summary s = solve_mission(m);
   ASSERT_TRUE(s.ok()) << s.reason;
   const double duration = s.targets.at(0).values.at(0);
