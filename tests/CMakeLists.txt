@@ -8,6 +8,10 @@ foreach(area unit regression)
     add_executable(ascent_${area}_tests ${area_sources})
     target_link_libraries(ascent_${area}_tests PRIVATE ascent_core GTest::gtest_main)
     target_include_directories(ascent_${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    # Tests build result records as aggregates and leave the trailing members that do not matter
+    # to them (a failed trial's reason, a goal's written unit) to their default member
+    # initializers, which C++ guarantees; -Wextra would flag every such brace list.
+    target_compile_options(ascent_${area}_tests PRIVATE -Wno-missing-field-initializers)
     target_compile_definitions(ascent_${area}_tests PRIVATE
       ASCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       ASCENT_BINARY="$<TARGET_FILE:ascent>")
