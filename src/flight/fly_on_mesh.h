@@ -25,8 +25,9 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
   FlightOutcome outcome;
   X x = start;
   std::size_t evaluations = 0;
+  // The apex and ground events, built only when a step crosses one: most flights never do, and
+  // the list (a vector of callables) would cost every trial flight two allocations.
   FlightEventList<X> stops;
-  add_stopping_events(stops);
   for (std::size_t i = first; i <= last; ++i) {
     const PlannedStage& stage = plan.stages[i];
     const double h = stage.duration_s / stage.intervals;
@@ -63,6 +64,7 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
       }
       if (past_apex(flight_state(next)) || flight_state(next).altitude_m < 0.0) {
         // The step ended past the apex or below the ground: redo it landing on the crossing.
+        if (stops.events.empty()) add_stopping_events(stops);
         const auto observe_apex = [&](double at, const X& s) { observe(i, at, stage.start_time_s + at, s); };
         const MeshLanding<X> landing = land_on_mesh_step(rhs, t, x, t_next, stops.events, stops.apex, observe_apex);
         outcome.counts.rhs_evaluations = evaluations;
