@@ -5,6 +5,7 @@
 #include "loader/field_table.h"
 #include "output/text_table.h"
 #include "solve/payload_capability.h"
+#include "solve/set_values.h"
 #include "vehicle/derive_stages.h"
 
 namespace ascent {
@@ -12,12 +13,8 @@ namespace {
 
 // The mission as the summary's flight flew it: at the capability payload, when one was solved.
 MissionSettings as_flown(const Summary& summary, const MissionSettings& mission) {
-  MissionSettings m = mission;
-  if (summary.capability && m.vehicle) {
-    m.vehicle->payload_kg = summary.capability->payload_kg;
-    derive_stages(m);
-  }
-  return m;
+  if (summary.capability && mission.vehicle) return with_payload(mission, summary.capability->payload_kg);
+  return mission;
 }
 
 bool is_altitude(CapabilityCondition condition) { return condition == CapabilityCondition::perigee_altitude; }

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "analysis/orbit_elements.h"
-#include "vehicle/derive_stages.h"
+#include "solve/set_values.h"
 
 namespace ascent {
 namespace {
@@ -68,12 +68,7 @@ class CapabilitySearch {
     CapabilityTrial trial;
   };
 
-  MissionSettings at_payload(double payload_kg) const {
-    MissionSettings m = mission_;
-    m.vehicle->payload_kg = payload_kg;
-    derive_stages(m);
-    return m;
-  }
+  MissionSettings at_payload(double payload_kg) const { return with_payload(mission_, payload_kg); }
 
   Flown fly(double payload_kg) {
     const MissionSettings m = at_payload(payload_kg);

@@ -1,10 +1,8 @@
 #include "sweep/case_runner.h"
 
-#include <stdexcept>
-
 #include "output/failure_message.h"
+#include "solve/set_values.h"
 #include "sweep/settings_path.h"
-#include "vehicle/derive_stages.h"
 
 namespace ascent::sweep {
 
@@ -24,24 +22,24 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
   outcome_.reason.clear();
   outcome_.target_values.clear();
 
-  // The vehicle's values first: deriving the stages of motion again rewrites their masses,
-  // flows and thrusts, which a stage value of this case must then override.
-  bool vehicle_changed = false;
+  // The stage values and the payload through set_values(), which derives the vehicle form's
+  // stages again when one of them requires it (a case varies none of the values the derivation
+  // overwrites); the rest, which no derivation reads, after.
+  stage_values_.clear();
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    if (!changes_vehicle(mission_, plan_.columns[j].path)) continue;
-    write_value(mission_, plan_.columns[j].path, values_[j]);
-    vehicle_changed = true;
-  }
-  if (vehicle_changed) {
-    try {
-      derive_stages(mission_);
-    } catch (const std::invalid_argument& problem) {
-      outcome_.reason = std::string("the vehicle cannot fly: ") + problem.what();
-      return outcome_;
+    const SettingsPath& path = plan_.columns[j].path;
+    if (path.place == Place::stage_field) {
+      stage_values_.push_back(MissionValue::stage({path.index, path.stage_field}, values_[j]));
     }
+    if (path.place == Place::vehicle_payload) stage_values_.push_back(MissionValue::payload(values_[j]));
+  }
+  if (std::string problem = set_values(mission_, stage_values_, RangeChecks::none); !problem.empty()) {
+    outcome_.reason = "the vehicle cannot fly: " + problem;
+    return outcome_;
   }
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    if (!changes_vehicle(mission_, plan_.columns[j].path)) write_value(mission_, plan_.columns[j].path, values_[j]);
+    const SettingsPath& path = plan_.columns[j].path;
+    if (path.place != Place::stage_field && path.place != Place::vehicle_payload) write_value(mission_, path, values_[j]);
   }
   outcome_.reason = settings_out_of_range(mission_);
   if (!outcome_.reason.empty()) return outcome_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "settings/mission_settings.h"
+#include "solve/set_values.h"
 #include "solve/solve_mission.h"
 #include "sweep/sweep_csv.h"
 #include "sweep/sweep_plan.h"
@@ -45,6 +46,7 @@ class CaseRunner {
   const SweepPlan& plan_;
   SolveObservers observers_;
   MissionSettings mission_;  // the scratch copy a case writes its values into
+  std::vector<MissionValue> stage_values_;  // the case's values that set_values() writes
   std::vector<double> values_;
   CaseOutcome outcome_;
 };

@@ -22,7 +22,7 @@
 
 #include "loader/load_mission.h"
 #include "solve/payload_capability.h"
-#include "vehicle/derive_stages.h"
+#include "solve/set_values.h"
 
 namespace ascent {
 namespace {
@@ -74,11 +74,10 @@ TEST(PayloadCapability, ATrialIsTheFlightOfTheSetPayload) {
   const Summary flown = solve_mission(set);
   ASSERT_TRUE(flown.ok());
   EXPECT_EQ(capability_condition_value(CapabilityCondition::perigee_altitude, set, flown) - 185200.0, *trial.margin);
-  // And as a sweep would apply it: set the payload in the settings and derive the stages again.
+  // And as a sweep would apply it: set_values() sets the payload and derives the stages again.
   MissionSettings swept = capability_mission();
   swept.capability.reset();
-  swept.vehicle->payload_kg = trial.payload_kg;
-  derive_stages(swept);
+  ASSERT_EQ(set_values(swept, {MissionValue::payload(trial.payload_kg)}, RangeChecks::none), "");
   for (std::size_t i = 0; i < swept.stages.size(); ++i) {
     EXPECT_EQ(swept.stages[i].initial_mass_kg, set.stages[i].initial_mass_kg) << swept.stages[i].id;
   }
