@@ -1,0 +1,41 @@
+#include "solve/flight_failure.h"
+
+#include <fmt/format.h>
+
+namespace ascent {
+namespace {
+
+const char* failure_words(Termination termination) {
+  switch (termination) {
+    case Termination::ground_impact: return "ground impact";
+    case Termination::no_lift_off: return "no lift-off: the thrust does not exceed the weight at launch";
+    case Termination::mass_exhausted: return "mass exhausted";
+    case Termination::non_finite_state: return "the state became non-finite";
+    case Termination::integration_failed:
+      return "the adaptive integrator could not meet its tolerance (the step size fell to rounding)";
+    default: return termination_name(termination);
+  }
+}
+
+// "ground impact (altitude -1.97 km, speed 1.84 km/s)": what stopped a flight, and the state there.
+std::string what_happened(const FlightOutcome& outcome) {
+  return fmt::format("{} (altitude {:.6g} km, speed {:.6g} km/s)", failure_words(outcome.termination),
+                     outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0);
+}
+
+}  // namespace
+
+std::string trial_failure_text(const MissionSettings& mission, const FlightOutcome& outcome) {
+  return fmt::format("flight failed in stage {} at t = {:.6g} s: {}", mission.stages[outcome.stage_index].id,
+                     outcome.time_s, what_happened(outcome));
+}
+
+void fail_flight(Summary& summary, const MissionSettings& mission, const FlightOutcome& outcome,
+                 const std::string& context) {
+  summary.termination = outcome.termination;
+  summary.failed_stage = mission.stages[outcome.stage_index].id;
+  summary.failed_time_s = outcome.time_s;
+  summary.reason = what_happened(outcome) + context;
+}
+
+}  // namespace ascent

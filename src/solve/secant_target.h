@@ -1,0 +1,19 @@
+// A target of one value solved by the report's secant method (solve/secant.h), its trials flown
+// through the trial pipeline (solve/trial.h); when it stops short, the sentence that says why.
+#pragma once
+
+#include <cstddef>
+
+#include "settings/mission_settings.h"
+#include "solve/solve_mission.h"
+#include "solve/summary.h"
+#include "solve/trial.h"
+
+namespace ascent {
+
+// Appends the target's result to `summary.targets`; false, with the summary marked failed, when
+// it did not converge. Every trial goes to `observers.on_trial` as the secant flies it.
+bool solve_secant_target(const MissionSettings& mission, std::size_t target_index, TargetTrials& trials,
+                         const SolveObservers& observers, Summary& summary);
+
+}  // namespace ascent
