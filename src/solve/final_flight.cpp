@@ -1,0 +1,138 @@
+#include "solve/final_flight.h"
+
+#include <cmath>
+
+#include "analysis/angle_of_attack_watch.h"
+#include "analysis/injection.h"
+#include "flight/flight_plan.h"
+#include "flight/fly.h"
+#include "physics/forces.h"
+#include "physics/loss_budget.h"
+#include "physics/state.h"
+#include "settings/staging_mass.h"
+#include "solve/flight_failure.h"
+
+namespace ascent {
+namespace {
+
+constexpr double kStandardGravity_m_s2 = 9.80665;
+
+TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
+                             const BudgetedState& x) {
+  const ForceSample f = evaluate_forces(plan.stages[i].model, plan.environment, stage_time_s, x.state);
+  TrajectoryRow row;
+  row.stage_index = i;
+  row.state = point;
+  row.alpha_rad = f.alpha_rad;
+  row.thrust_n = f.thrust_n;
+  row.drag_n = f.drag_n;
+  row.lift_n = f.lift_per_sin_alpha_n * std::sin(f.alpha_rad);
+  row.mach = f.mach;
+  row.dynamic_pressure_pa = f.dynamic_pressure_pa;
+  row.ideal_delta_v_m_s = x.losses.ideal_m_s;
+  row.gravity_loss_m_s = x.losses.gravity_m_s;
+  row.drag_loss_m_s = x.losses.drag_m_s;
+  row.steering_loss_m_s = x.losses.steering_m_s;
+  row.back_pressure_loss_m_s = x.losses.back_pressure_m_s;
+  // The sensed acceleration: thrust along the axis (at alpha to the flight path), drag against
+  // the flight path, lift across it; gravity excluded.
+  const double along = row.thrust_n * std::cos(row.alpha_rad) - row.drag_n;
+  const double across = row.thrust_n * std::sin(row.alpha_rad) + row.lift_n;
+  row.acceleration_g = std::hypot(along, across) / point.mass_kg / kStandardGravity_m_s2;
+  return row;
+}
+
+void track_peak(Peak& peak, double value, double time_s, const std::string& stage) {
+  if (peak.stage.empty() || value > peak.value) peak = {value, time_s, stage};
+}
+
+void track_events(FlightEvents& events, const TrajectoryRow& row, const std::string& stage) {
+  track_peak(events.max_dynamic_pressure_pa, row.dynamic_pressure_pa, row.state.time_s, stage);
+  track_peak(events.max_acceleration_g, row.acceleration_g, row.state.time_s, stage);
+  track_peak(events.max_q_alpha_pa_rad, row.dynamic_pressure_pa * std::fabs(row.alpha_rad), row.state.time_s, stage);
+}
+
+// The rocket equation per burn, from the vacuum exhaust speed v_e = T_vac / mdot. Every stage with
+// thrust is a burn, as it is for the integral of T_vac / M beside it: a stage the sum skipped
+// would open a gap between the two that no step size closes. Without mass flow (which the loader
+// and the trials reject) the ideal is the equation's limit T_vac t / m0, what the integral gives.
+LossBudget loss_budget(const std::vector<StageSettings>& stages, const LossIntegrals& losses) {
+  LossBudget budget;
+  for (const StageSettings& stage : stages) {
+    if (!(stage.vacuum_thrust_n > 0.0)) continue;
+    const double ideal =
+        stage.mass_flow_kg_s > 0.0
+            ? stage.vacuum_thrust_n / stage.mass_flow_kg_s * std::log(stage.initial_mass_kg / stage_end_mass_kg(stage))
+            : stage.vacuum_thrust_n * stage.duration_s / stage.initial_mass_kg;
+    budget.burns.push_back({stage.id, ideal});
+    budget.ideal_delta_v_m_s += ideal;
+  }
+  budget.gravity_loss_m_s = losses.gravity_m_s;
+  budget.drag_loss_m_s = losses.drag_m_s;
+  budget.steering_loss_m_s = losses.steering_m_s;
+  budget.back_pressure_loss_m_s = losses.back_pressure_m_s;
+  budget.integrated_ideal_m_s = losses.ideal_m_s;
+  return budget;
+}
+
+// The final flight without details: the bare state, flown to the same numbers, each stage's end
+// recorded; or the last trial's, when that was this very flight (solve/trial_flights.h).
+void fly_final_states(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
+                      Summary& summary) {
+  if (const std::vector<StateRecord>* flown = flights.stage_ends_from_launch(stages)) {
+    for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, (*flown)[i]});
+    summary.final = flown->back();
+    return;
+  }
+  const FlightPlan plan = make_flight_plan(mission, stages);
+  std::vector<StateRecord> stage_ends(stages.size());
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const State& x) {
+    stage_ends[i] = state_record(plan, i, stage_time_s, time_s, x);
+  };
+  const FlightOutcome outcome = fly_stages(plan, 0, stages.size() - 1, launch_state(), observe);
+  if (outcome.termination != Termination::ok) {
+    fail_flight(summary, mission, outcome, "");
+    return;
+  }
+  for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, stage_ends[i]});
+  summary.final = stage_ends.back();
+}
+
+}  // namespace
+
+void fly_final_flight(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
+                      const SolveObservers& observers, Summary& summary) {
+  if (!observers.final_flight_details) {
+    fly_final_states(mission, stages, flights, summary);
+    summary.injections = launch_site_injections(mission, summary);
+    return;
+  }
+  const FlightPlan plan = make_flight_plan(mission, stages);
+  const std::size_t last = stages.size() - 1;
+  std::vector<StateRecord> stage_ends(stages.size());
+  FlightEvents events;
+  AngleOfAttackWatch fit_range;
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const BudgetedState& x) {
+    const StateRecord point = state_record(plan, i, stage_time_s, time_s, x.state);
+    stage_ends[i] = point;
+    const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x);
+    track_events(events, row, mission.stages[i].id);
+    fit_range.observe(mission.stages[i].id, time_s, row.alpha_rad, row.dynamic_pressure_pa,
+                      row.drag_n != 0.0 || row.lift_n != 0.0);
+    if (observers.on_trajectory) observers.on_trajectory(row);
+  };
+  BudgetedState end;
+  const FlightOutcome outcome = fly_stages(plan, 0, last, BudgetedState{launch_state(), {}}, observe, &end);
+  summary.angle_of_attack_warnings = fit_range.warnings();
+  if (outcome.termination != Termination::ok) {
+    fail_flight(summary, mission, outcome, "");
+    return;
+  }
+  for (std::size_t i = 0; i <= last; ++i) summary.stages.push_back({stages[i].id, stage_ends[i]});
+  summary.final = stage_ends[last];
+  summary.budget = loss_budget(stages, end.losses);
+  summary.events = events;
+  summary.injections = launch_site_injections(mission, summary);
+}
+
+}  // namespace ascent
