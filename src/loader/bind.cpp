@@ -48,9 +48,7 @@ class Binder {
  private:
   static EnvironmentSettings environment(const BlockReader& env, const std::string& source) {
     EnvironmentSettings e;
-    e.gravitational_parameter_m3_s2 = env.number("gravitational_parameter");
-    e.earth_radius_m = env.number("earth_radius");
-    e.sea_level_pressure_pa = env.number("sea_level_pressure");
+    bind_numbers(env, *mission_block().field("environment")->block, &e);
     bind_models(env, source, e);
     return e;
   }
@@ -67,18 +65,10 @@ class Binder {
                     id.written + fmt::format(" again (stage {} has it)", first->second + 1), "a stage id no other stage has");
     }
     bind_motion_plan(r, m.vehicle);  // the vehicle form's plan, or the raw form's required keys
-    // Absent only in the vehicle form, which derives them once every stage is bound.
-    s.duration_s = r.member("duration") ? r.number("duration") : 0.0;
-    s.initial_mass_kg = r.member("initial_mass") ? r.number("initial_mass") : 0.0;
-    s.mass_flow_kg_s = r.number("mass_flow");
-    s.vacuum_thrust_n = r.number("vacuum_thrust");
-    s.thrust_ratio = r.number("thrust_ratio");
-    s.diameter_m = r.member("diameter") ? r.number("diameter") : 0.0;
-    s.intervals = static_cast<int>(r.integer("intervals"));  // at most 10^6 by the table
-    if (r.member("tilt")) {
-      const BlockReader tilt = r.block("tilt");
-      s.tilt = TiltSettings{tilt.number("amplitude"), tilt.number("start"), tilt.number("duration")};
-    }
+    // duration, initial_mass and diameter are absent only in the vehicle form, which derives
+    // them once every stage is bound.
+    bind_numbers(r, *mission_block().field("stages")->block, &s);
+    if (r.member("tilt")) bind_numbers(r.block("tilt"), *mission_block().field("stages")->block->field("tilt")->block, &s.tilt.emplace());
     return s;
   }
 
@@ -112,7 +102,7 @@ class Binder {
   // The azimuth is one angle, a list, or a range {from, to, step} expanded here.
   LaunchSiteSettings launch_site(const BlockReader& r) const {
     LaunchSiteSettings s;
-    s.latitude_rad = r.number("latitude");
+    bind_numbers(r, *mission_block().field("launch_site")->block, &s);
     const Checked& azimuth = *r.member("azimuth");
     if (azimuth.type == Checked::Type::number) {
       s.azimuth_form = AzimuthForm::value;

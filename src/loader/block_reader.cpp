@@ -77,4 +77,15 @@ Place BlockReader::place_of(std::string_view key) const {
   return place_;
 }
 
+void bind_numbers(const BlockReader& r, const BlockSpec& spec, void* block) {
+  for (const FieldSpec& f : spec.fields) {
+    if (f.number.set == nullptr) continue;
+    if (f.type == FieldType::integer) {
+      if (r.member(f.key) || f.default_integer) f.number.set(block, static_cast<double>(r.integer(f.key)));
+    } else if (r.member(f.key) || f.default_number) {
+      f.number.set(block, r.number(f.key));
+    }
+  }
+}
+
 }  // namespace ascent::loader

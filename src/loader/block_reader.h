@@ -45,6 +45,10 @@ class BlockReader {
 
 };
 
+// Every number of `block` (the settings struct `spec` binds) from the file, or its default: the
+// table names each key's member, so no binding code lists them again.
+void bind_numbers(const BlockReader& r, const BlockSpec& spec, void* block);
+
 [[noreturn]] inline void fail_semantic(const Place& place, const std::string& path, std::string found,
                                        std::string expected) {
   throw InputError(InputError::Kind::semantic, place.file, place.line, place.column, path, std::move(found),

@@ -207,9 +207,18 @@ const BlockSpec& tilt_block() {
       "tilt", "a tilt window", "tilt windows",
       "Eq. (18): alpha(t) = C (t - t0) [1 - (t - t0)/td] for t0 < t <= t0 + td, else 0; the window lies inside its stage.",
       {
-          quantity("amplitude", Kind::angular_rate, "C of Eq. (18).").required(),
-          quantity("start", Kind::time, "t0, counted from the START OF THIS STAGE of motion, not from launch.").required(),
-          quantity("duration", Kind::time, "td; start + duration must not exceed the stage's duration.").required(),
+          quantity("amplitude", Kind::angular_rate, "C of Eq. (18).")
+              .required()
+              .bounded(Bound::finite)
+              .binds<&TiltSettings::amplitude_rad_s>(),
+          quantity("start", Kind::time, "t0, counted from the START OF THIS STAGE of motion, not from launch.")
+              .required()
+              .bounded(Bound::non_negative)
+              .binds<&TiltSettings::start_s>(),
+          quantity("duration", Kind::time, "td; start + duration must not exceed the stage's duration.")
+              .required()
+              .bounded(Bound::positive)
+              .binds<&TiltSettings::duration_s>(),
       },
       {}, {}, {}};
   return spec;
@@ -237,31 +246,46 @@ const BlockSpec& stage_block() {
             quantity("duration", Kind::time,
                      "How long this stage of motion lasts. With a vehicle block a burn may leave it out: it then burns "
                      "the propellant left, M_p / mass flow.")
-                .defaults_by("required, but for a burn of a vehicle stage"),
+                .defaults_by("required, but for a burn of a vehicle stage")
+                .bounded(Bound::positive)
+                .binds<&StageSettings::duration_s>(),
             quantity("initial_mass", Kind::mass,
                      "Mass when this stage of motion begins: at most the mass the stage before it ends with (staging "
                      "drops mass, it never adds any; 1e-9 relative is forgiven for unit rounding). With a vehicle "
                      "block it is derived (payload, the stages attached, less the propellant burnt); if given, it must "
                      "agree.")
-                .defaults_by("required without a vehicle block"),
+                .defaults_by("required without a vehicle block")
+                .bounded(Bound::positive)
+                .binds<&StageSettings::initial_mass_kg>(),
             quantity("mass_flow", Kind::mass_flow,
                      "Propellant mass flow; 0 for a coast. With a vehicle block: derived (if given, it must agree).")
-                .defaults_to(0.0),
+                .defaults_to(0.0)
+                .bounded(Bound::non_negative)
+                .binds<&StageSettings::mass_flow_kg_s>(),
             quantity("vacuum_thrust", Kind::force,
                      "Thrust in vacuum; 0 for a coast. Thrust needs a mass flow above 0. With a vehicle block: derived "
                      "(if given, it must agree).")
-                .defaults_to(0.0),
+                .defaults_to(0.0)
+                .bounded(Bound::non_negative)
+                .binds<&StageSettings::vacuum_thrust_n>(),
             quantity("thrust_ratio", Kind::dimensionless,
                      "Vacuum over sea-level thrust, x of Eq. (5). With a vehicle block: the burning stage's, for a "
                      "coast that of the stage last burnt (if given, it must agree).")
-                .defaults_to(1.0),
+                .defaults_to(1.0)
+                .bounded(Bound::positive)
+                .binds<&StageSettings::thrust_ratio>(),
             quantity("diameter", Kind::length,
                      "Reference diameter d; the reference area is S = pi d^2 / 4. With a vehicle block: the lowest "
                      "vehicle stage's still attached, the top stage's once all are dropped (if given, it must agree).")
-                .defaults_by("required without a vehicle block"),
-            integer("intervals", 1, 1000000, "RK4 steps in this stage (h = duration / intervals).").required(),
+                .defaults_by("required without a vehicle block")
+                .bounded(Bound::positive)
+                .binds<&StageSettings::diameter_m>(),
+            integer("intervals", 1, 1000000, "RK4 steps in this stage (h = duration / intervals).")
+                .required()
+                .binds<&StageSettings::intervals>(),
             block("tilt", tilt_block(), "The tilt program of Eq. (18); absent: alpha = 0 (a gravity turn).")
-                .defaults_by("none (alpha = 0)"),
+                .defaults_by("none (alpha = 0)")
+                .binds<&StageSettings::tilt>(),
         },
         {}, {}, "id"};
   }();
@@ -284,25 +308,46 @@ const BlockSpec& vehicle_stage_block() {
                      "M0, Table 6's ignition weight. A check only: it must equal stage_mass + jettison_mass + what the "
                      "stage carries (the next stage's ignition mass, or the payload). Not checked when --set changes "
                      "a value of the vehicle (a payload change moves every stage's mass, as the report's IMA does).")
-                .defaults_by("not checked"),
+                .defaults_by("not checked")
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::ignition_mass_kg>(),
             quantity("stage_mass", Kind::mass,
                      "M_s, Table 6's stage weight: the stage with its propellant, without what it carries.")
-                .required(),
-            quantity("propellant_mass", Kind::mass, "M_p, burnt at the mass flow: TBD * SMD = M_p.").required(),
+                .required()
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::stage_mass_kg>(),
+            quantity("propellant_mass", Kind::mass, "M_p, burnt at the mass flow: TBD * SMD = M_p.")
+                .required()
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::propellant_mass_kg>(),
             quantity("isp", Kind::time,
                      "Vacuum specific impulse; the mass flow is vacuum_thrust / (g0 isp), g0 = 9.80665 m/s^2 (the "
-                     "report's SMD = T_vac / I_sp in lbf and lb/s)."),
-            quantity("mass_flow", Kind::mass_flow, "The propellant mass flow, given instead of isp."),
-            quantity("vacuum_thrust", Kind::force, "T_vac, the thrust in vacuum.").required(),
-            quantity("thrust_ratio", Kind::dimensionless, "Vacuum over sea-level thrust, x of Eq. (5).").defaults_to(1.0),
+                     "report's SMD = T_vac / I_sp in lbf and lb/s).")
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::specific_impulse_s>(),
+            quantity("mass_flow", Kind::mass_flow, "The propellant mass flow, given instead of isp.")
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::mass_flow_kg_s>(),
+            quantity("vacuum_thrust", Kind::force, "T_vac, the thrust in vacuum.")
+                .required()
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::vacuum_thrust_n>(),
+            quantity("thrust_ratio", Kind::dimensionless, "Vacuum over sea-level thrust, x of Eq. (5).")
+                .defaults_to(1.0)
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::thrust_ratio>(),
             quantity("diameter", Kind::length,
                      "Reference diameter while this is the lowest stage attached (and, for the top stage, of the "
                      "payload alone).")
-                .required(),
+                .required()
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::diameter_m>(),
             quantity("jettison_mass", Kind::mass,
                      "Other mass dropped with this stage: an interstage, a fairing (Table 6's ignition weights add up "
                      "only with it: 400000 - 274000 - 120000 = 6000 lb).")
-                .defaults_to(0.0),
+                .defaults_to(0.0)
+                .bounded(Bound::non_negative)
+                .binds<&VehicleStageSettings::jettison_mass_kg>(),
         },
         {"isp", "mass_flow"}, {}, "id"};
   }();
@@ -318,9 +363,12 @@ const BlockSpec& vehicle_block() {
           quantity("payload", Kind::mass,
                    "What the vehicle carries above its top stage, kept to the end; changing it moves every stage "
                    "of motion's mass (the report's IMA).")
-              .required(),
+              .required()
+              .bounded(Bound::non_negative)
+              .binds<&VehicleSettings::payload_kg>(),
           block_list("stages", vehicle_stage_block(), 1, "The vehicle's stages, bottom (first to burn) to top.")
-              .required(),
+              .required()
+              .binds<&VehicleSettings::stages>(),
       },
       {}, {}, {}};
   return spec;
@@ -413,10 +461,17 @@ const BlockSpec& environment_block() {
       "The Earth model; every default is the report's.",
       {
           quantity("gravitational_parameter", Kind::gravitational_parameter, "K of Eq. (1) and (2).")
-              .defaults_to(3.986012e14),
-          quantity("earth_radius", Kind::length, "R, the Earth's radius.").defaults_to(6378145.0),
+              .defaults_to(3.986012e14)
+              .bounded(Bound::positive)
+              .binds<&EnvironmentSettings::gravitational_parameter_m3_s2>(),
+          quantity("earth_radius", Kind::length, "R, the Earth's radius.")
+              .defaults_to(6378145.0)
+              .bounded(Bound::positive)
+              .binds<&EnvironmentSettings::earth_radius_m>(),
           quantity("sea_level_pressure", Kind::pressure, "p(0) of Eq. (6), whatever the atmosphere model.")
-              .defaults_to(101325.0),
+              .defaults_to(101325.0)
+              .bounded(Bound::positive)
+              .binds<&EnvironmentSettings::sea_level_pressure_pa>(),
           model("atmosphere", atmosphere_choices(), {&exponential_atmosphere_block(), &table_atmosphere_block()},
                 "rally6: Table 1 of the report; vacuum: no air; us1976: the U.S. Standard Atmosphere 1976 (0-86 km, "
                 "isothermal above); or a mapping {model: exponential, density, scale_height} or {model: table, "
@@ -447,10 +502,16 @@ const BlockSpec& integrator_block() {
           quantity("tolerance", Kind::dimensionless,
                    "dopri5: the error allowed per step, relative and absolute (in m, m/s and rad), from 1e-14 to "
                    "1e-2.")
-              .defaults_to(1e-10),
+              .defaults_to(1e-10)
+              // Below ~1e-14 the error estimate is rounding and the step size collapses; above 1e-2
+              // the controller's asymptotics (and the event landing's margin) no longer hold.
+              .within(1e-14, 1e-2, false, "a tolerance from 1e-14 to 1e-2")
+              .binds<&IntegratorSettings::tolerance>(),
           quantity("output_step", Kind::time, "dopri5: trajectory rows every output_step from launch, from the dense "
                                               "output (with each stage's start and end).")
-              .defaults_by("a row at every accepted step"),
+              .defaults_by("a row at every accepted step")
+              .bounded(Bound::positive)
+              .binds<&IntegratorSettings::output_step_s>(),
       },
       {}, {}, {}};
   return spec;
@@ -462,9 +523,17 @@ const BlockSpec& pitch_over_block() {
       "Vertical rise from launch, then at the given altitude or time the flight-path angle is set once to "
       "flight_path_angle: the classic gravity-turn start (alpha = 0 after it, unless a tilt window says otherwise).",
       {
-          quantity("altitude", Kind::length, "Pitch over when the vertical rise reaches this altitude."),
-          quantity("time", Kind::time, "Pitch over at this time from launch."),
-          quantity("flight_path_angle", Kind::angle, "The flight-path angle set, between 0 and 90 deg.").required(),
+          quantity("altitude", Kind::length, "Pitch over when the vertical rise reaches this altitude.")
+              .bounded(Bound::positive)
+              .binds<&PitchOverSettings::altitude_m>(),
+          quantity("time", Kind::time, "Pitch over at this time from launch.")
+              .bounded(Bound::positive)
+              .binds<&PitchOverSettings::time_s>(),
+          quantity("flight_path_angle", Kind::angle, "The flight-path angle set, between 0 and 90 deg.")
+              .required()
+              // Strictly below pi/2, so the kick ends the vertical rise (flight/pitch_over.h relies on it).
+              .within(0.0, M_PI / 2.0, true, "an angle between 0 and 90 deg, both excluded")
+              .binds<&PitchOverSettings::flight_path_angle_rad>(),
       },
       {"altitude", "time"}, {}, {}};
   return spec;
@@ -476,7 +545,8 @@ const BlockSpec& launch_block() {
       "How the flight starts: t = 0, v = 0, psi = pi/2, altitude and range 0, then optionally a pitch-over.",
       {
           block("pitch_over", pitch_over_block(), "The gravity-turn start.")
-              .defaults_by("none: psi stays pi/2 until a tilt window turns the vehicle"),
+              .defaults_by("none: psi stays pi/2 until a tilt window turns the vehicle")
+              .binds<&LaunchSettings::pitch_over>(),
       },
       {}, {}, {}};
   return spec;
@@ -687,7 +757,11 @@ const BlockSpec& launch_site_block() {
         "Where the flight starts on the rotating Earth: the final state corrected for the rotation (Eq. 25-26) and "
         "the orbit it enters, in the summary's `injection` and injection-table.csv.",
         {
-            quantity("latitude", Kind::angle, "L0, the launch latitude, -90 deg to 90 deg.").required(),
+            quantity("latitude", Kind::angle, "L0, the launch latitude, -90 deg to 90 deg.")
+                .required()
+                // 1e-15 forgives the rounding of 90 deg to radians.
+                .within(-M_PI / 2 * (1 + 1e-15), M_PI / 2 * (1 + 1e-15), false, "a latitude from -90 deg to 90 deg")
+                .binds<&LaunchSiteSettings::latitude_rad>(),
             either("azimuth", {std::move(one), std::move(list), std::move(range)},
                    "a0, the launch azimuth from north through east: one, a list, or a range {from, to, step}; "
                    "the first is the summary's `injection`, every one a row of injection-table.csv.")
@@ -715,17 +789,27 @@ const BlockSpec& mission_block() {
         {
             std::move(name).required(),
             text("description", "a string", "Free text.").defaults_to_text(""),
-            block("environment", environment_block(), "The Earth model.").defaults_by("the report's"),
-            block("integrator", integrator_block(), "The integration method.").defaults_by("rk4"),
-            block("launch", launch_block(), "How the flight starts.").defaults_by("the report's vertical start"),
+            block("environment", environment_block(), "The Earth model.")
+                .defaults_by("the report's")
+                .binds<&MissionSettings::environment>(),
+            block("integrator", integrator_block(), "The integration method.")
+                .defaults_by("rk4")
+                .binds<&MissionSettings::integrator>(),
+            block("launch", launch_block(), "How the flight starts.")
+                .defaults_by("the report's vertical start")
+                .binds<&MissionSettings::launch>(),
             block("vehicle", vehicle_block(), "The vehicle described physically (Table 6); the stages of motion "
                                               "are then derived from it.")
-                .defaults_by("none: the stages of motion give their masses, flows and thrusts"),
-            block_list("stages", stage_block(), 1, "The stages of motion, in flight order.").required(),
+                .defaults_by("none: the stages of motion give their masses, flows and thrusts")
+                .binds<&MissionSettings::vehicle>(),
+            block_list("stages", stage_block(), 1, "The stages of motion, in flight order.")
+                .required()
+                .binds<&MissionSettings::stages>(),
             block_list("targets", target_block(), 0, "The self-correcting mode's targets, solved in order.")
                 .defaults_by("none"),
             block("launch_site", launch_site_block(), "The launch site on the rotating Earth (Eq. 25-26).")
-                .defaults_by("none (no injection)"),
+                .defaults_by("none (no injection)")
+                .binds<&MissionSettings::launch_site>(),
             block("capability", capability_block(), "Solve for the largest payload that still reaches a goal.")
                 .defaults_by("none"),
             block("expect", expect_block(), "What `ascent check` compares.").defaults_by("nothing is checked"),

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "loader/settings_access.h"
 #include "settings/mission_settings.h"
 #include "units/quantity.h"
 
@@ -37,6 +38,11 @@ enum class FieldType {
 // the values expected of it) take the kind of the stage value it varies, its goal_tolerance that
 // of its goal. The shape accepts any unit for those; binding checks the kind.
 enum class KindFrom { fixed, varied_value, goal };
+
+// The range a number must lie in, wherever it comes from (the file, --set, a target's trial, a
+// sweep case, an optimiser): checked by loader/range_check.h, the one place that knows.
+// `within`: from `lower` to `upper` (both excluded when `exclusive`), as `bound_words` say it.
+enum class Bound { any, finite, non_negative, positive, within };
 
 struct BlockSpec;
 
@@ -72,6 +78,13 @@ struct FieldSpec {
   // model: the mappings, each a block whose first field is `model`, a choice of its one name.
   std::vector<const BlockSpec*> variants;
 
+  Bound bound = Bound::any;   // quantity
+  double lower = 0.0, upper = 0.0;  // Bound::within
+  bool exclusive = false;
+  std::string_view bound_words;     // Bound::within: "a tolerance from 1e-14 to 1e-2"
+  NumberAccess number;        // quantity, integer: the settings member it binds to (null: bound by hand)
+  BlockAccess settings;       // block, block_list: the settings struct(s) its fields bind into
+
   FieldSpec&& required() && {
     is_required = true;
     return std::move(*this);
@@ -94,6 +107,28 @@ struct FieldSpec {
   }
   FieldSpec&& defaults_by(std::string_view words) && {
     default_words = words;
+    return std::move(*this);
+  }
+  FieldSpec&& bounded(Bound b) && {
+    bound = b;
+    return std::move(*this);
+  }
+  FieldSpec&& within(double from, double to, bool excluding_ends, std::string_view words) && {
+    bound = Bound::within;
+    lower = from;
+    upper = to;
+    exclusive = excluding_ends;
+    bound_words = words;
+    return std::move(*this);
+  }
+  // The settings member this key binds to: a number, or for a block the struct of its fields.
+  template <auto Member>
+  FieldSpec&& binds() && {
+    if constexpr (access_detail::binds_number<Member>()) {
+      number = number_member<Member>();
+    } else {
+      settings = block_member<Member>();
+    }
     return std::move(*this);
   }
 };

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "loader/value_checks.h"
 #include "loader/yaml_scalar.h"
 #include "physics/csv_table.h"
 
@@ -99,16 +100,10 @@ IntegratorSettings bind_integrator(const BlockReader& r) {
   IntegratorSettings s;
   s.method = value_named(integrator_choices(), r.text("method"));
   s.split_at_events = r.boolean("split_at_events");
-  s.tolerance = r.number("tolerance");
-  // Below ~1e-14 the error estimate is rounding and the step size collapses; above 1e-2 the
-  // controller's asymptotics (and the event landing's margin) no longer hold.
-  if (!(s.tolerance >= 1e-14 && s.tolerance <= 1e-2)) {
-    fail_semantic(r.place_of("tolerance"), r.path_of("tolerance"), r.member("tolerance")->written,
-                  "a tolerance from 1e-14 to 1e-2");
-  }
+  const BlockSpec& spec = *mission_block().field("integrator")->block;
+  bind_numbers(r, spec, &s);
+  require_bounds(r, spec, &s);
   if (const Checked* step = r.member("output_step")) {
-    s.output_step_s = step->number;
-    if (!(step->number > 0.0)) fail_semantic(*step, step->written, "a time greater than 0");
     if (s.method != IntegratorMethod::dopri5) {
       fail_semantic(*step, step->written + " with method " + r.text("method"),
                     "output_step only with method: dopri5 (rk4 writes a row at every step of its mesh)");
@@ -121,21 +116,10 @@ LaunchSettings bind_launch(const BlockReader& launch) {
   LaunchSettings s;
   if (!launch.member("pitch_over")) return s;
   const BlockReader r = launch.block("pitch_over");
-  PitchOverSettings p;
-  if (r.member("altitude")) {  // exactly one of altitude and time, by the shape
-    p.altitude_m = r.number("altitude");
-    require_positive(r, "altitude", *p.altitude_m, "a length");
-  } else {
-    p.time_s = r.number("time");
-    require_positive(r, "time", *p.time_s, "a time");
-  }
-  p.flight_path_angle_rad = r.number("flight_path_angle");
-  // Strictly below pi/2, so the kick ends the vertical rise (flight/pitch_over.h relies on it).
-  if (!(p.flight_path_angle_rad > 0.0 && p.flight_path_angle_rad < M_PI / 2.0)) {
-    fail_semantic(r.place_of("flight_path_angle"), r.path_of("flight_path_angle"),
-                  r.member("flight_path_angle")->written, "an angle between 0 and 90 deg, both excluded");
-  }
-  s.pitch_over = p;
+  const BlockSpec& spec = *mission_block().field("launch")->block->field("pitch_over")->block;
+  PitchOverSettings& p = s.pitch_over.emplace();
+  bind_numbers(r, spec, &p);  // exactly one of altitude and time, by the shape
+  require_bounds(r, spec, &p);
   return s;
 }
 

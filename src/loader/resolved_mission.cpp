@@ -55,6 +55,17 @@ Checked block(std::vector<std::pair<std::string, Checked>> members) {
   return c;
 }
 
+// Every number the table binds in `block` (the settings struct of `spec`) that it has.
+void add_numbers(Checked& c, const BlockSpec& spec, const void* block) {
+  for (const FieldSpec& f : spec.fields) {
+    if (f.number.get == nullptr || !f.number.present(block)) continue;
+    const double value = f.number.get(block);
+    c.members.emplace_back(f.key, f.type == FieldType::integer ? integer(static_cast<std::int64_t>(value)) : number(value));
+  }
+}
+
+const BlockSpec& spec_of(std::string_view key) { return *loader::mission_block().field(key)->block; }
+
 Checked expected_value(const ExpectedValue& v) {
   Checked c = block({{"value", number(v.value)}});
   if (v.tolerance) c.members.emplace_back("tolerance", number(*v.tolerance));
@@ -71,20 +82,12 @@ Checked expected_state(const ExpectedState& state) {
 }
 
 Checked stage(const StageSettings& s) {
-  Checked c = block({
-      {"id", text(s.id)},
-      {"duration", number(s.duration_s)},
-      {"initial_mass", number(s.initial_mass_kg)},
-      {"mass_flow", number(s.mass_flow_kg_s)},
-      {"vacuum_thrust", number(s.vacuum_thrust_n)},
-      {"thrust_ratio", number(s.thrust_ratio)},
-      {"diameter", number(s.diameter_m)},
-      {"intervals", integer(s.intervals)},
-  });
+  Checked c = block({{"id", text(s.id)}});
+  add_numbers(c, spec_of("stages"), &s);
   if (s.tilt) {
-    c.members.emplace_back("tilt", block({{"amplitude", number(s.tilt->amplitude_rad_s)},
-                                          {"start", number(s.tilt->start_s)},
-                                          {"duration", number(s.tilt->duration_s)}}));
+    Checked tilt = block({});
+    add_numbers(tilt, *spec_of("stages").field("tilt")->block, &*s.tilt);
+    c.members.emplace_back("tilt", std::move(tilt));
   }
   return c;
 }
@@ -146,9 +149,9 @@ Checked launch_site(const LaunchSiteSettings& s, const MissionSettings& m) {
       azimuth = block({{"from", number(s.azimuth_from_rad)}, {"to", number(s.azimuth_to_rad)}, {"step", number(s.azimuth_step_rad)}});
       break;
   }
-  return block({{"latitude", number(s.latitude_rad)},
-                {"azimuth", std::move(azimuth)},
-                {"rotation_stage", text(m.stages.at(s.rotation_stage_index).id)}});
+  Checked c = block({{"azimuth", std::move(azimuth)}, {"rotation_stage", text(m.stages.at(s.rotation_stage_index).id)}});
+  add_numbers(c, spec_of("launch_site"), &s);
+  return c;
 }
 
 Checked expected_injection(const ExpectedInjection& e) {
@@ -179,22 +182,15 @@ Checked expect(const ExpectSettings& e, const MissionSettings& m) {
 Checked vehicle(const VehicleSettings& v) {
   std::vector<Checked> stages;
   for (std::size_t k = 0; k < v.stages.size(); ++k) {
-    const VehicleStageSettings& s = v.stages[k];
-    Checked c = block({
-        {"id", text(s.id)},
-        {"ignition_mass", number(vehicle_ignition_mass_kg(v, k))},
-        {"stage_mass", number(s.stage_mass_kg)},
-        {"propellant_mass", number(s.propellant_mass_kg)},
-        {"vacuum_thrust", number(s.vacuum_thrust_n)},
-        {"thrust_ratio", number(s.thrust_ratio)},
-        {"diameter", number(s.diameter_m)},
-        {"jettison_mass", number(s.jettison_mass_kg)},
-    });
-    if (s.specific_impulse_s) c.members.emplace_back("isp", number(*s.specific_impulse_s));
-    if (s.mass_flow_kg_s) c.members.emplace_back("mass_flow", number(*s.mass_flow_kg_s));
+    VehicleStageSettings s = v.stages[k];
+    s.ignition_mass_kg = vehicle_ignition_mass_kg(v, k);  // written out, whether given or not
+    Checked c = block({{"id", text(s.id)}});
+    add_numbers(c, *spec_of("vehicle").field("stages")->block, &s);
     stages.push_back(std::move(c));
   }
-  return block({{"payload", number(v.payload_kg)}, {"stages", list(std::move(stages))}});
+  Checked c = block({{"stages", list(std::move(stages))}});
+  add_numbers(c, spec_of("vehicle"), &v);
+  return c;
 }
 
 // A stage of motion's use of the vehicle, beside the values derived from it.
@@ -246,9 +242,8 @@ Checked aerodynamics(const EnvironmentSettings& env) {
 
 Checked integrator(const IntegratorSettings& s) {
   Checked c = block({{"method", text(loader::name_of(loader::integrator_choices(), s.method))},
-                     {"split_at_events", boolean(s.split_at_events)},
-                     {"tolerance", number(s.tolerance)}});
-  if (s.output_step_s) c.members.emplace_back("output_step", number(*s.output_step_s));
+                     {"split_at_events", boolean(s.split_at_events)}});
+  add_numbers(c, spec_of("integrator"), &s);
   return c;
 }
 
@@ -256,16 +251,19 @@ Checked launch(const LaunchSettings& s) {
   Checked c = block({});
   if (s.pitch_over) {
     Checked p = block({});
-    if (s.pitch_over->altitude_m) p.members.emplace_back("altitude", number(*s.pitch_over->altitude_m));
-    if (s.pitch_over->time_s) p.members.emplace_back("time", number(*s.pitch_over->time_s));
-    p.members.emplace_back("flight_path_angle", number(s.pitch_over->flight_path_angle_rad));
+    add_numbers(p, *spec_of("launch").field("pitch_over")->block, &*s.pitch_over);
     c.members.emplace_back("pitch_over", std::move(p));
   }
   return c;
 }
 
+Checked environment(const EnvironmentSettings& env) {
+  Checked c = block({{"atmosphere", atmosphere(env)}, {"aerodynamics", aerodynamics(env)}});
+  add_numbers(c, spec_of("environment"), &env);
+  return c;
+}
+
 Checked mission(const MissionSettings& m) {
-  const EnvironmentSettings& env = m.environment;
   std::vector<Checked> stages;
   for (const auto& s : m.stages) stages.push_back(stage(s));
   if (m.vehicle) {
@@ -276,13 +274,7 @@ Checked mission(const MissionSettings& m) {
   Checked c = block({
       {"name", text(m.name)},
       {"description", text(m.description)},
-      {"environment", block({
-                          {"gravitational_parameter", number(env.gravitational_parameter_m3_s2)},
-                          {"earth_radius", number(env.earth_radius_m)},
-                          {"sea_level_pressure", number(env.sea_level_pressure_pa)},
-                          {"atmosphere", atmosphere(env)},
-                          {"aerodynamics", aerodynamics(env)},
-                      })},
+      {"environment", environment(m.environment)},
       {"integrator", integrator(m.integrator)},
       {"launch", launch(m.launch)},
       {"stages", list(std::move(stages))},

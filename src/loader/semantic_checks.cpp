@@ -6,6 +6,7 @@
 
 #include "loader/bind.h"
 #include "loader/block_reader.h"
+#include "loader/range_check.h"
 #include "loader/value_checks.h"
 #include "settings/staging_mass.h"
 #include "vehicle/derive_stages.h"
@@ -22,10 +23,7 @@ class Checker {
 
   void run() {
     const BlockReader env = root_.block("environment");
-    require_positive(env, "gravitational_parameter", m_.environment.gravitational_parameter_m3_s2,
-                     Kind::gravitational_parameter);
-    require_positive(env, "earth_radius", m_.environment.earth_radius_m, Kind::length);
-    require_positive(env, "sea_level_pressure", m_.environment.sea_level_pressure_pa, Kind::pressure);
+    require_bounds(env, *mission_block().field("environment")->block, &m_.environment);
     double stage_start_s = 0.0;
     for (std::size_t i = 0; i < m_.stages.size(); ++i) {
       stage(i, stage_start_s);
@@ -71,12 +69,7 @@ class Checker {
   void stage(std::size_t i, double stage_start_s) const {
     const StageSettings& s = m_.stages[i];
     const BlockReader r = stage_reader(i);
-    require_positive(r, "duration", s.duration_s, Kind::time);
-    require_positive(r, "initial_mass", s.initial_mass_kg, Kind::mass);
-    require_not_negative(r, "mass_flow", s.mass_flow_kg_s, Kind::mass_flow);
-    require_not_negative(r, "vacuum_thrust", s.vacuum_thrust_n, Kind::force);
-    require_positive(r, "thrust_ratio", s.thrust_ratio, Kind::dimensionless);
-    require_positive(r, "diameter", s.diameter_m, Kind::length);
+    require_bounds(r, *mission_block().field("stages")->block, &s);
     const double burnt_kg = s.mass_flow_kg_s * s.duration_s;
     if (!(s.initial_mass_kg - burnt_kg > 0.0)) {
       fail_key(r, "mass_flow",
@@ -119,9 +112,8 @@ class Checker {
       fail_key(r, "start", shown(r, "start", t.start_s, Kind::time),
                "a start of 0 s or more, counted from the start of " + s.id);
     }
-    // A window ending within rounding of the stage's end (12.3 s + 7.7 s in 20 s) fits.
     const double end_s = t.start_s + t.duration_s;
-    if (end_s > s.duration_s * (1.0 + 1e-12)) {
+    if (!tilt_window_fits(t, s.duration_s)) {
       std::string hint;
       const double from_stage_start = t.start_s - stage_start_s;
       if (stage_start_s > 0.0 && from_stage_start >= 0.0 && from_stage_start + t.duration_s <= s.duration_s) {
@@ -212,14 +204,10 @@ class Checker {
     fail_semantic(m->items.at(k), m->items.at(k).written, std::string(units::info(kind).noun) + " greater than 0");
   }
 
-  // L0 is a latitude; the launch azimuths may be any angle (0 to 360 deg or beyond: they are
-  // directions).
+  // L0 is a latitude (the table's bound); the launch azimuths may be any angle (0 to 360 deg or
+  // beyond: they are directions).
   void launch_site() const {
-    const BlockReader r = root_.block("launch_site");
-    const double latitude = m_.launch_site->latitude_rad;
-    if (!(std::fabs(latitude) <= M_PI / 2 * (1 + 1e-15))) {
-      fail_key(r, "latitude", r.member("latitude")->written, "a latitude from -90 deg to 90 deg");
-    }
+    require_bounds(root_.block("launch_site"), *mission_block().field("launch_site")->block, &*m_.launch_site);
   }
 
   static void expected_value(const BlockReader& r, const ExpectedValue& v, Kind kind) {

@@ -23,4 +23,8 @@ std::string shown(const BlockReader& r, std::string_view key, double value, unit
 void require_positive(const BlockReader& r, std::string_view key, double value, units::Kind kind);
 void require_not_negative(const BlockReader& r, std::string_view key, double value, units::Kind kind);
 
+// Every number of `block` (the settings struct `spec` binds) within its table bound, in the
+// table's order: the loader's side of the one range check (loader/range_check.h).
+void require_bounds(const BlockReader& r, const BlockSpec& spec, const void* block);
+
 }  // namespace ascent::loader

@@ -57,27 +57,16 @@ std::size_t vehicle_stage_named(const Checked& reference, const VehicleSettings&
 }
 
 void check_vehicle_values(const VehicleSettings& v, const BlockReader& vr, const std::vector<BlockReader>& stages) {
-  require_not_negative(vr, "payload", v.payload_kg, Kind::mass);
+  require_bounds(vr, vehicle_spec(), &v);
   for (std::size_t k = 0; k < v.stages.size(); ++k) {
     const VehicleStageSettings& s = v.stages[k];
     const BlockReader& r = stages[k];
-    require_positive(r, "stage_mass", s.stage_mass_kg, Kind::mass);
-    require_positive(r, "propellant_mass", s.propellant_mass_kg, Kind::mass);
+    require_bounds(r, vehicle_stage_spec(), &s);
     if (s.propellant_mass_kg > s.stage_mass_kg) {
       fail_key(r, "propellant_mass",
                r.member("propellant_mass")->written + " (more than the stage_mass, " + amount(s.stage_mass_kg, Kind::mass) + ")",
                "a propellant mass of at most the stage mass, which includes it");
     }
-    if (s.specific_impulse_s) {
-      require_positive(r, "isp", *s.specific_impulse_s, Kind::time);
-    } else {
-      require_positive(r, "mass_flow", s.mass_flow_kg_s.value_or(0.0), Kind::mass_flow);
-    }
-    require_positive(r, "vacuum_thrust", s.vacuum_thrust_n, Kind::force);
-    require_positive(r, "thrust_ratio", s.thrust_ratio, Kind::dimensionless);
-    require_positive(r, "diameter", s.diameter_m, Kind::length);
-    require_not_negative(r, "jettison_mass", s.jettison_mass_kg, Kind::mass);
-    if (s.ignition_mass_kg) require_positive(r, "ignition_mass", *s.ignition_mass_kg, Kind::mass);
   }
 }
 
@@ -150,7 +139,7 @@ void check_derived_masses(const MissionSettings& m, const BlockReader& vr) {
 
 VehicleSettings bind_vehicle(const BlockReader& vehicle) {
   VehicleSettings v;
-  v.payload_kg = vehicle.number("payload");
+  bind_numbers(vehicle, vehicle_spec(), &v);
   std::map<std::string, std::size_t> index;
   for (const BlockReader& r : readers(*vehicle.member("stages"), vehicle_stage_spec())) {
     VehicleStageSettings s;
@@ -161,18 +150,7 @@ VehicleSettings bind_vehicle(const BlockReader& vehicle) {
                     id.written + fmt::format(" again (vehicle stage {} has it)", first->second + 1),
                     "a vehicle stage id no other vehicle stage has");
     }
-    s.stage_mass_kg = r.number("stage_mass");
-    s.propellant_mass_kg = r.number("propellant_mass");
-    if (r.member("isp")) {
-      s.specific_impulse_s = r.number("isp");
-    } else {
-      s.mass_flow_kg_s = r.number("mass_flow");  // exactly one of the two, by the shape
-    }
-    s.vacuum_thrust_n = r.number("vacuum_thrust");
-    s.thrust_ratio = r.number("thrust_ratio");
-    s.diameter_m = r.number("diameter");
-    s.jettison_mass_kg = r.number("jettison_mass");
-    if (r.member("ignition_mass")) s.ignition_mass_kg = r.number("ignition_mass");
+    bind_numbers(r, vehicle_stage_spec(), &s);  // exactly one of isp and mass_flow, by the shape
     v.stages.push_back(std::move(s));
   }
   return v;

@@ -12,6 +12,7 @@
 #include <yaml-cpp/node/iterator.h>
 
 #include "loader/field_table.h"
+#include "loader/number_paths.h"
 #include "loader/suggest.h"
 #include "loader/yaml_scalar.h"
 
@@ -445,7 +446,7 @@ class Walker {
   // A list item's path: its name (a stage's id) when it has a valid one, in place of the list's
   // own key (stages.burn1 is burn1, vehicle.stages.first is vehicle.first); else LIST.N.
   std::string item_path(const At& item, const BlockSpec& spec, const std::string& path, std::size_t index) const {
-    const std::string numbered = join(path, std::to_string(index + 1));
+    const std::string numbered = list_item_path(path, nullptr, index);
     if (spec.named_by.empty() || !item.node.IsMap()) return numbered;
     const FieldSpec& naming = *spec.field(spec.named_by);
     for (auto it = item.node.begin(); it != item.node.end(); ++it) {
@@ -454,8 +455,7 @@ class Walker {
       bool excluded = false;
       for (auto word : naming.excluded) excluded = excluded || name.text == word;
       if (name.type == Scalar::Type::string && naming.matches(name.text) && !excluded) {
-        const auto dot = path.rfind('.');
-        return dot == std::string::npos ? name.text : join(path.substr(0, dot), name.text);
+        return list_item_path(path, &name.text, index);
       }
       break;
     }

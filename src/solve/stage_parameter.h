@@ -1,10 +1,8 @@
-// Reading and writing the numeric stage field a target varies, and checking that a trial value
-// leaves the stage flyable.
+// Reading and writing the numeric stage field a target varies, through the field table's
+// accessors, and the range check a trial value must pass (loader/range_check.h, the one check).
 #pragma once
 
-#include <string>
-#include <vector>
-
+#include "loader/range_check.h"
 #include "settings/mission_settings.h"
 
 namespace ascent {
@@ -15,12 +13,7 @@ double get_stage_parameter(const StageSettings& stage, StageField field);
 // (the loader rejects such paths, so this only serves programmatic callers).
 void set_stage_parameter(StageSettings& stage, StageField field, double value);
 
-// Empty when the stage can be flown; otherwise why not, e.g. "duration -3 s is not positive".
-std::string stage_out_of_range(const StageSettings& stage);
-
-// Empty when no stage begins heavier than the one before it ends (settings/staging_mass.h);
-// otherwise where and by how much, e.g. "coast1 begins with 61689.9 kg, 453.592 kg more than
-// burn1 ends with".
-std::string staging_out_of_range(const std::vector<StageSettings>& stages);
+using loader::stage_out_of_range;
+using loader::staging_out_of_range;
 
 }  // namespace ascent

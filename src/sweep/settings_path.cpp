@@ -1,6 +1,5 @@
 #include "sweep/settings_path.h"
 
-#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -9,7 +8,6 @@
 #include "loader/load_mission.h"
 #include "loader/suggest.h"
 #include "loader/yaml_scalar.h"
-#include "solve/stage_parameter.h"
 #include "vehicle/derive_stages.h"
 
 namespace ascent::sweep {
@@ -17,127 +15,60 @@ namespace {
 
 using loader::mission_block;
 
-// Which member each environment key binds to; the kinds come from the field table.
-struct EnvironmentMember {
-  std::string_view key;
-  EnvironmentField field;
-  double EnvironmentSettings::*member;
-};
-constexpr EnvironmentMember kEnvironment[] = {
-    {"gravitational_parameter", EnvironmentField::gravitational_parameter,
-     &EnvironmentSettings::gravitational_parameter_m3_s2},
-    {"earth_radius", EnvironmentField::earth_radius, &EnvironmentSettings::earth_radius_m},
-    {"sea_level_pressure", EnvironmentField::sea_level_pressure, &EnvironmentSettings::sea_level_pressure_pa},
-};
-
-const EnvironmentMember& environment_member(EnvironmentField field) {
-  for (const auto& m : kEnvironment) {
-    if (m.field == field) return m;
+// The stage field a stage path names ("tilt.amplitude"), if a target may vary it.
+std::optional<StageField> stage_field_of(const loader::NumberPath& p) {
+  if (!p.in_stage()) return std::nullopt;
+  const std::string suffix = p.suffix();
+  for (const loader::VariedField& v : loader::varied_fields()) {
+    if (v.suffix == suffix) return v.field;
   }
-  throw std::logic_error("sweep: an environment field without a key");
+  return std::nullopt;
 }
 
-const loader::FieldSpec& table_field(const loader::BlockSpec& block, std::string_view key) {
-  const loader::FieldSpec* field = block.field(key);
-  if (field == nullptr) throw std::logic_error("sweep: the field table has no key " + std::string(key));
-  return *field;
-}
-
-SettingsPath integer_path(std::string text, const loader::FieldSpec& field) {
-  SettingsPath p;
-  p.text = std::move(text);
-  p.is_integer = true;
-  p.minimum = field.minimum;
-  p.maximum = field.maximum;
-  return p;
-}
-
-bool is_targets_own(const MissionSettings& mission, std::size_t stage_index, StageField field) {
+bool is_targets_own(const MissionSettings& mission, const loader::NumberPath& p) {
+  const auto field = stage_field_of(p);
+  if (!field) return false;
   for (const TargetSettings& t : mission.targets) {
     for (const TargetVariable& v : t.vary) {
-      if (v.parameter.stage_index == stage_index && v.parameter.field == field) return true;
+      if (v.parameter.stage_index == p.stage_index() && v.parameter.field == *field) return true;
     }
   }
   return false;
 }
 
-const loader::BlockSpec& block_of(const loader::BlockSpec& parent, std::string_view key) {
-  const loader::FieldSpec& field = table_field(parent, key);
-  if (field.block == nullptr) throw std::logic_error("sweep: the field table's " + std::string(key) + " is no block");
-  return *field.block;
+// A stage of motion's own duration (not its tilt window's): in the vehicle form, the propellant left.
+bool is_stage_duration(const loader::NumberPath& p) {
+  return p.in_stage() && p.route.size() == 1 && p.field->key == "duration";
 }
 
-double& pitch_over_member(PitchOverSettings& p, PitchOverField field) {
-  switch (field) {
-    case PitchOverField::altitude: return *p.altitude_m;
-    case PitchOverField::time: return *p.time_s;
-    case PitchOverField::flight_path_angle: break;
-  }
-  return p.flight_path_angle_rad;
+// In the vehicle form a stage's masses, flows, thrusts and diameter come from the vehicle.
+bool derived_in_vehicle_form(const MissionSettings& mission, const loader::NumberPath& p) {
+  const auto field = stage_field_of(p);
+  return mission.vehicle && field && derived_from_vehicle(*field);
 }
 
-const std::string kExpectedPath =
-    "a number of this mission that a sweep can vary: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, "
-    "integrator.tolerance, launch.pitch_over.FIELD, targets.N.FIELD (N from 1) or vehicle.payload";
+bool sweepable(const MissionSettings& mission, const loader::NumberPath& p) {
+  if (is_targets_own(mission, p) || derived_in_vehicle_form(mission, p)) return false;
+  if (p.text == "integrator.tolerance") return mission.integrator.method == IntegratorMethod::dopri5;  // rk4 has none
+  return p.field->key != "ignition_mass";  // a check on the bookkeeping, which nothing flies with
+}
 
-}  // namespace
+SettingsPath number_path(loader::NumberPath p) {
+  SettingsPath s;
+  s.text = p.text;
+  s.kind = p.field->unit;
+  s.is_integer = p.field->type == loader::FieldType::integer;
+  s.minimum = p.field->minimum;
+  s.maximum = p.field->maximum;
+  s.number = std::move(p);
+  return s;
+}
 
-std::vector<SettingsPath> sweepable_paths(const MissionSettings& mission) {
-  std::vector<SettingsPath> paths;
-  const loader::BlockSpec& stage_block = *mission_block().field("stages")->block;
-  for (std::size_t i = 0; i < mission.stages.size(); ++i) {
-    const StageSettings& stage = mission.stages[i];
-    for (const loader::VariedField& v : loader::varied_fields()) {
-      if (v.suffix.substr(0, 5) == "tilt." && !stage.tilt) continue;
-      if (is_targets_own(mission, i, v.field)) continue;
-      if (mission.vehicle && derived_from_vehicle(v.field)) continue;  // vary the vehicle instead
-      SettingsPath p;
-      p.text = stage.id + "." + std::string(v.suffix);
-      p.place = Place::stage_field;
-      p.index = i;
-      p.stage_field = v.field;
-      p.kind = loader::varied_kind(v.field);
-      paths.push_back(std::move(p));
-    }
-    SettingsPath intervals = integer_path(stage.id + ".intervals", table_field(stage_block, "intervals"));
-    intervals.place = Place::stage_intervals;
-    intervals.index = i;
-    paths.push_back(std::move(intervals));
-  }
+const loader::FieldSpec& target_field(std::string_view key) {
+  return *mission_block().field("targets")->block->field(key);
+}
 
-  const loader::BlockSpec& environment_block = *mission_block().field("environment")->block;
-  for (const EnvironmentMember& m : kEnvironment) {
-    SettingsPath p;
-    p.text = "environment." + std::string(m.key);
-    p.place = Place::environment;
-    p.environment_field = m.field;
-    p.kind = table_field(environment_block, m.key).unit;
-    paths.push_back(std::move(p));
-  }
-
-  if (mission.integrator.method == IntegratorMethod::dopri5) {  // rk4 has no tolerance
-    SettingsPath p;
-    p.text = "integrator.tolerance";
-    p.place = Place::integrator_tolerance;
-    p.kind = table_field(block_of(mission_block(), "integrator"), "tolerance").unit;
-    paths.push_back(std::move(p));
-  }
-  if (const auto& pitch_over = mission.launch.pitch_over) {
-    const loader::BlockSpec& block = block_of(block_of(mission_block(), "launch"), "pitch_over");
-    auto pitch_path = [&](std::string_view key, PitchOverField field) {
-      SettingsPath p;
-      p.text = "launch.pitch_over." + std::string(key);
-      p.place = Place::pitch_over;
-      p.pitch_over_field = field;
-      p.kind = table_field(block, key).unit;
-      paths.push_back(std::move(p));
-    };
-    if (pitch_over->altitude_m) pitch_path("altitude", PitchOverField::altitude);
-    if (pitch_over->time_s) pitch_path("time", PitchOverField::time);
-    pitch_path("flight_path_angle", PitchOverField::flight_path_angle);
-  }
-
-  const loader::BlockSpec& target_block = *mission_block().field("targets")->block;
+void add_target_paths(const MissionSettings& mission, std::vector<SettingsPath>& paths) {
   for (std::size_t k = 0; k < mission.targets.size(); ++k) {
     const TargetSettings& t = mission.targets[k];
     const std::string prefix = fmt::format("targets.{}.", k + 1);
@@ -164,20 +95,30 @@ std::vector<SettingsPath> sweepable_paths(const MissionSettings& mission) {
       target_path(secant ? std::string("goal_tolerance") : "goal_tolerance." + std::string(goal.key),
                   TargetField::goal_tolerance, goal.unit, i);
     }
-    SettingsPath iterations = integer_path(prefix + "max_iterations", table_field(target_block, "max_iterations"));
-    iterations.place = Place::target;
-    iterations.index = k;
-    iterations.target_field = TargetField::max_iterations;
-    paths.push_back(std::move(iterations));
+    target_path("max_iterations", TargetField::max_iterations, units::Kind::dimensionless, 0);
+    SettingsPath& iterations = paths.back();
+    iterations.is_integer = true;
+    iterations.minimum = target_field("max_iterations").minimum;
+    iterations.maximum = target_field("max_iterations").maximum;
   }
+}
 
-  if (mission.vehicle) {
-    SettingsPath p;
-    p.text = "vehicle.payload";
-    p.place = Place::vehicle_payload;
-    p.kind = units::Kind::mass;
-    paths.push_back(std::move(p));
+const std::string kExpectedPath =
+    "a number of this mission that a sweep can vary: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, "
+    "integrator.tolerance, launch.pitch_over.FIELD, launch_site.FIELD, targets.N.FIELD (N from 1), vehicle.payload "
+    "or vehicle.STAGE_ID.FIELD";
+
+}  // namespace
+
+std::vector<SettingsPath> sweepable_paths(const MissionSettings& mission) {
+  std::vector<SettingsPath> stage_paths, other_paths;
+  for (loader::NumberPath& p : loader::number_paths(mission)) {
+    if (!sweepable(mission, p)) continue;
+    (p.in_stage() ? stage_paths : other_paths).push_back(number_path(std::move(p)));
   }
+  std::vector<SettingsPath> paths = std::move(stage_paths);
+  for (SettingsPath& p : other_paths) paths.push_back(std::move(p));
+  add_target_paths(mission, paths);
   return paths;
 }
 
@@ -197,17 +138,10 @@ SettingsPath resolve_settings_path(const MissionSettings& mission, std::string_v
                        "a value no target varies: each case's target would overwrite it");
     }
   }
-  if (mission.vehicle) {
-    for (const StageSettings& stage : mission.stages) {
-      for (const loader::VariedField& v : loader::varied_fields()) {
-        if (derived_from_vehicle(v.field) && text == stage.id + "." + std::string(v.suffix)) {
-          throw InputError(InputError::Kind::semantic, "--vary", 0, 0, std::string(text),
-                           "a value derived from the vehicle",
-                           "vehicle.payload, a stage's duration or tilt, or another value of the mission: in the "
-                           "vehicle form the stages' masses, flows, thrusts and diameters come from the vehicle");
-        }
-      }
-    }
+  if (const auto p = loader::find_number_path(mission, text); p && derived_in_vehicle_form(mission, *p)) {
+    throw InputError(InputError::Kind::semantic, "--vary", 0, 0, std::string(text), "a value derived from the vehicle",
+                     "vehicle.payload, a stage's duration or tilt, or another value of the mission: in the "
+                     "vehicle form the stages' masses, flows, thrusts and diameters come from the vehicle");
   }
   std::string expected = kExpectedPath;
   if (const auto guess = loader::nearest(text, known)) expected += " (did you mean " + *guess + "?)";
@@ -216,94 +150,39 @@ SettingsPath resolve_settings_path(const MissionSettings& mission, std::string_v
 }
 
 double read_value(const MissionSettings& mission, const SettingsPath& path) {
-  switch (path.place) {
-    case Place::stage_field: return get_stage_parameter(mission.stages[path.index], path.stage_field);
-    case Place::stage_intervals: return mission.stages[path.index].intervals;
-    case Place::environment: return mission.environment.*environment_member(path.environment_field).member;
-    case Place::integrator_tolerance: return mission.integrator.tolerance;
-    case Place::pitch_over: {
-      PitchOverSettings pitch_over = *mission.launch.pitch_over;
-      return pitch_over_member(pitch_over, path.pitch_over_field);
-    }
-    case Place::target: {
-      const TargetSettings& t = mission.targets[path.index];
-      switch (path.target_field) {
-        case TargetField::goal_value: return t.goals.at(path.item).value;
-        case TargetField::tolerance: return t.vary.at(path.item).tolerance;
-        case TargetField::goal_tolerance: return t.goals.at(path.item).tolerance;
-        case TargetField::max_iterations: return t.max_iterations;
-      }
-      break;
-    }
-    case Place::vehicle_payload: return mission.vehicle->payload_kg;
+  if (path.place == Place::number) return path.number.read(mission);
+  const TargetSettings& t = mission.targets[path.index];
+  switch (path.target_field) {
+    case TargetField::goal_value: return t.goals.at(path.item).value;
+    case TargetField::tolerance: return t.vary.at(path.item).tolerance;
+    case TargetField::goal_tolerance: return t.goals.at(path.item).tolerance;
+    case TargetField::max_iterations: return t.max_iterations;
   }
-  throw std::logic_error("sweep: a settings path of no known place");
+  throw std::logic_error("sweep: a target field of no known kind");
 }
 
 void write_value(MissionSettings& mission, const SettingsPath& path, double value) {
-  switch (path.place) {
-    case Place::stage_field:
-      set_stage_parameter(mission.stages[path.index], path.stage_field, value);
-      if (mission.vehicle && path.stage_field == StageField::duration) {
-        mission.vehicle->motion.at(path.index).duration_s = value;
-      }
-      return;
-    case Place::stage_intervals: mission.stages[path.index].intervals = static_cast<int>(value); return;
-    case Place::environment: mission.environment.*environment_member(path.environment_field).member = value; return;
-    case Place::integrator_tolerance: mission.integrator.tolerance = value; return;
-    case Place::pitch_over: pitch_over_member(*mission.launch.pitch_over, path.pitch_over_field) = value; return;
-    case Place::target: {
-      TargetSettings& t = mission.targets[path.index];
-      switch (path.target_field) {
-        case TargetField::goal_value: t.goals.at(path.item).value = value; return;
-        case TargetField::tolerance: t.vary.at(path.item).tolerance = value; return;
-        case TargetField::goal_tolerance: t.goals.at(path.item).tolerance = value; return;
-        case TargetField::max_iterations: t.max_iterations = static_cast<int>(value); return;
-      }
-      break;
+  if (path.place == Place::number) {
+    path.number.write(mission, value);
+    // The vehicle's plan keeps each stage of motion's duration for deriving the stages again.
+    if (mission.vehicle && is_stage_duration(path.number)) {
+      mission.vehicle->motion.at(path.number.stage_index()).duration_s = value;
     }
-    case Place::vehicle_payload: mission.vehicle->payload_kg = value; return;
+    return;
   }
-  throw std::logic_error("sweep: a settings path of no known place");
+  TargetSettings& t = mission.targets[path.index];
+  switch (path.target_field) {
+    case TargetField::goal_value: t.goals.at(path.item).value = value; return;
+    case TargetField::tolerance: t.vary.at(path.item).tolerance = value; return;
+    case TargetField::goal_tolerance: t.goals.at(path.item).tolerance = value; return;
+    case TargetField::max_iterations: t.max_iterations = static_cast<int>(value); return;
+  }
+  throw std::logic_error("sweep: a target field of no known kind");
 }
 
-std::string settings_out_of_range(const MissionSettings& mission) {
-  for (const StageSettings& stage : mission.stages) {
-    const std::string problem = stage_out_of_range(stage);
-    if (!problem.empty()) return stage.id + ": " + problem;
-  }
-  if (std::string problem = staging_out_of_range(mission.stages); !problem.empty()) return problem;
-  const loader::BlockSpec& environment_block = *mission_block().field("environment")->block;
-  for (const EnvironmentMember& m : kEnvironment) {
-    const double value = mission.environment.*m.member;
-    if (!(std::isfinite(value) && value > 0.0)) {
-      const auto& units = units::info(table_field(environment_block, m.key).unit).units;
-      return fmt::format("environment.{} {} {} is not positive", m.key, value, units.front().name);
-    }
-  }
-  if (!(mission.integrator.tolerance > 0.0)) {
-    return fmt::format("integrator.tolerance {} is not positive", mission.integrator.tolerance);
-  }
-  if (const auto& p = mission.launch.pitch_over) {
-    if ((p->altitude_m && !(*p->altitude_m >= 0.0)) || (p->time_s && !(*p->time_s >= 0.0))) {
-      return "launch.pitch_over: a negative altitude or time";
-    }
-    if (!std::isfinite(p->flight_path_angle_rad)) return "launch.pitch_over.flight_path_angle is not finite";
-  }
-  for (std::size_t k = 0; k < mission.targets.size(); ++k) {
-    const TargetSettings& t = mission.targets[k];
-    for (const TargetGoal& g : t.goals) {
-      if (!std::isfinite(g.value)) return fmt::format("targets.{}: the goal is not finite", k + 1);
-      if (!(g.tolerance > 0.0)) return fmt::format("targets.{}.goal_tolerance {} is not positive", k + 1, g.tolerance);
-    }
-    for (const TargetVariable& v : t.vary) {
-      if (!(v.tolerance > 0.0)) return fmt::format("targets.{}.tolerance {} is not positive", k + 1, v.tolerance);
-    }
-  }
-  if (mission.vehicle && !(std::isfinite(mission.vehicle->payload_kg) && mission.vehicle->payload_kg >= 0.0)) {
-    return fmt::format("vehicle.payload {} kg is negative", mission.vehicle->payload_kg);
-  }
-  return {};
+bool changes_vehicle(const MissionSettings& mission, const SettingsPath& path) {
+  if (path.place != Place::number) return false;
+  return path.number.in_vehicle() || (mission.vehicle && is_stage_duration(path.number));
 }
 
 }  // namespace ascent::sweep

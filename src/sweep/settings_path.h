@@ -1,7 +1,9 @@
-// The contract's paths (STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, integrator.FIELD,
-// launch.pitch_over.FIELD, targets.N.FIELD, vehicle.payload) resolved, once per sweep, to a place in MissionSettings that a case writes its
-// value into directly: no YAML and no text per case. The kind of each value (and, for integer
-// fields, its limits) comes from the loader's field table, the single source of the mission's shape.
+// The numbers a sweep varies (`--vary PATH=SPEC`), resolved once per sweep to a place in
+// MissionSettings that a case writes its value into directly: no YAML and no text per case. Every
+// number the field table binds is found by loader/number_paths.h, the resolver a target's `vary:`
+// shares (STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, integrator.FIELD,
+// launch.pitch_over.FIELD, launch_site.FIELD, vehicle.payload, vehicle.STAGE_ID.FIELD); a
+// target's own numbers (targets.N.FIELD) are resolved here, as their binding is by hand.
 #pragma once
 
 #include <cstddef>
@@ -10,32 +12,25 @@
 #include <string_view>
 #include <vector>
 
+#include "loader/number_paths.h"
+#include "loader/range_check.h"
 #include "settings/mission_settings.h"
 #include "units/quantity.h"
 
 namespace ascent::sweep {
 
 enum class Place {
-  stage_field,           // a StageField of stages[index] (what a target may vary too)
-  stage_intervals,       // stages[index].intervals
-  environment,           // a number of `environment`
-  integrator_tolerance,  // integrator.tolerance (dopri5)
-  pitch_over,            // a number of launch.pitch_over
-  target,                // a number of targets[index]
-  vehicle_payload,       // vehicle.payload: the stages of motion are derived again from the vehicle
+  number,  // a number the field table binds (`number`)
+  target,  // a number of targets[index]
 };
 
-enum class EnvironmentField { gravitational_parameter, earth_radius, sea_level_pressure };
-enum class PitchOverField { altitude, time, flight_path_angle };
 enum class TargetField { goal_value, goal_tolerance, tolerance, max_iterations };
 
 struct SettingsPath {
   std::string text;  // "burn1.tilt.amplitude"
-  Place place = Place::stage_field;
-  std::size_t index = 0;  // the stage or the target
-  StageField stage_field = StageField::duration;
-  EnvironmentField environment_field = EnvironmentField::earth_radius;
-  PitchOverField pitch_over_field = PitchOverField::altitude;
+  Place place = Place::number;
+  loader::NumberPath number;  // Place::number
+  std::size_t index = 0;      // Place::target: the target
   TargetField target_field = TargetField::tolerance;
   std::size_t item = 0;  // a target's goal (goal_value, goal_tolerance) or varied value (tolerance)
 
@@ -44,8 +39,8 @@ struct SettingsPath {
   std::int64_t minimum = 0, maximum = 0;          // the field table's limits, for integers
 };
 
-// Every number of this mission a sweep can vary, in a stable order (stages, environment,
-// targets, vehicle). A target's own `vary` is left out: the target solves for it.
+// Every number of this mission a sweep can vary, in a stable order (stages, the other blocks in
+// the table's order, targets). A target's own `vary` is left out: the target solves for it.
 std::vector<SettingsPath> sweepable_paths(const MissionSettings& mission);
 
 // The path `text` of `mission`; throws InputError (file "--vary", exit 2) naming the nearest
@@ -61,14 +56,9 @@ double read_value(const MissionSettings& mission, const SettingsPath& path);
 void write_value(MissionSettings& mission, const SettingsPath& path, double value);
 
 // True for the values whose change requires the stages of motion to be derived again: the
-// payload, and in the vehicle form a stage's duration (the propellant a burn leaves).
-inline bool changes_vehicle(const MissionSettings& mission, const SettingsPath& path) {
-  return path.place == Place::vehicle_payload ||
-         (mission.vehicle && path.place == Place::stage_field && path.stage_field == StageField::duration);
-}
+// vehicle's, and in the vehicle form a stage's duration (the propellant a burn leaves).
+bool changes_vehicle(const MissionSettings& mission, const SettingsPath& path);
 
-// Empty when a case's settings can be flown; otherwise why not, naming the value, e.g.
-// "burn1: duration -3 s is not positive". The checks are those a changed value can break.
-std::string settings_out_of_range(const MissionSettings& mission);
+using loader::settings_out_of_range;
 
 }  // namespace ascent::sweep
