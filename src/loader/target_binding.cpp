@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "loader/field_table.h"
+#include "loader/number_paths.h"
 
 namespace ascent::loader {
 
@@ -20,19 +21,21 @@ std::vector<const Checked*> items_of(const Checked& value) {
 
 bool is_list(const Checked* value) { return value != nullptr && value->type == Checked::Type::list; }
 
-// STAGE_ID.SUFFIX (the shape guarantees a known suffix) resolved to a stage value.
+// STAGE_ID.SUFFIX (the shape guarantees a known suffix) resolved to a stage value, by the resolver
+// --vary and --set share (number_paths.h); what it cannot find is a stage id unknown or a tilt the
+// stage lacks, each said in its own words.
 StageParameter varied_parameter(const Checked& path, const MissionSettings& m, const StageNamed& stage_named) {
   const auto dot = path.text.find('.');
   const std::string id = path.text.substr(0, dot);
   const std::string suffix = path.text.substr(dot + 1);
   StageParameter p;
   p.stage_index = stage_named(path, path.written, id, "a path starting with a stage id");
-  for (const auto& v : varied_fields()) {
-    if (v.suffix == suffix) p.field = v.field;
-  }
-  if (suffix.compare(0, 5, "tilt.") == 0 && !m.stages[p.stage_index].tilt) {
+  if (!find_number_path(m, path.text)) {
     fail_semantic(path, path.written + " (" + id + " has no tilt window)",
                   "a value the stage has: give " + id + " a tilt block to vary its tilt");
+  }
+  for (const auto& v : varied_fields()) {
+    if (v.suffix == suffix) p.field = v.field;
   }
   return p;
 }

@@ -191,3 +191,26 @@ TEST(CaseRunner, AllocatesNothingPerStep) {
 }
 
 }  // namespace
+
+// VaryMissedVehicleAndLaunchSitePaths (fixed): --vary resolved its paths by a list of its own, so
+// vehicle.STAGE_ID.FIELD and launch_site.FIELD, which --set takes, were "no number at" for a
+// sweep. Both now resolve through the field table (loader/number_paths.h); a case gives what
+// `solve --set` gives, bit for bit.
+TEST(Regression, VaryMissedVehicleAndLaunchSitePaths) {
+  const MissionSettings t6 = ascent::testing::vehicle_mission("table6-problem-1");
+  const SweepPlan plan = make_sweep_plan(t6, {"vehicle.first.isp=300 s,305 s"}, std::nullopt, 0);
+  std::atomic<bool> stop{false};
+  CaseRunner runner(t6, plan, stop);
+  expect_same(runner.solve(1), solved(ascent::testing::vehicle_mission("table6-problem-1", {{"vehicle.first.isp", "300 s"}})),
+              "isp 300 s");
+  expect_same(runner.solve(2), solved(ascent::testing::vehicle_mission("table6-problem-1", {{"vehicle.first.isp", "305 s"}})),
+              "isp 305 s");
+
+  const MissionSettings fig7 = report_mission("fig7-two-goals");
+  const SettingsPath latitude = resolve_settings_path(fig7, "launch_site.latitude");
+  EXPECT_EQ(latitude.kind, units::Kind::angle);
+  MissionSettings moved = fig7;
+  write_value(moved, latitude, 0.5);
+  EXPECT_EQ(moved.launch_site->latitude_rad, 0.5);
+  EXPECT_EQ(read_value(moved, latitude), 0.5);
+}
