@@ -8,32 +8,52 @@
 
 namespace ascent {
 
+namespace {
+
+// The columns after `stage`, each with its value in the unit its name says: the contract's
+// thirteen, then the extras (the velocity budget so far and the sensed acceleration). A new
+// column is one line here (and its row in README's trajectory.csv table, which a test checks).
+struct Column {
+  std::string_view name;
+  double (*value)(const TrajectoryRow&);
+};
+constexpr Column kColumns[] = {
+    {"time_s", [](const TrajectoryRow& r) { return r.state.time_s; }},
+    {"speed_km_s", [](const TrajectoryRow& r) { return r.state.speed_m_s / 1000.0; }},
+    {"flight_path_angle_rad", [](const TrajectoryRow& r) { return r.state.flight_path_angle_rad; }},
+    {"altitude_km", [](const TrajectoryRow& r) { return r.state.altitude_m / 1000.0; }},
+    {"range_km", [](const TrajectoryRow& r) { return r.state.range_m / 1000.0; }},
+    {"mass_kg", [](const TrajectoryRow& r) { return r.state.mass_kg; }},
+    {"alpha_rad", [](const TrajectoryRow& r) { return r.alpha_rad; }},
+    {"thrust_n", [](const TrajectoryRow& r) { return r.thrust_n; }},
+    {"drag_n", [](const TrajectoryRow& r) { return r.drag_n; }},
+    {"lift_n", [](const TrajectoryRow& r) { return r.lift_n; }},
+    {"mach", [](const TrajectoryRow& r) { return r.mach; }},
+    {"dynamic_pressure_pa", [](const TrajectoryRow& r) { return r.dynamic_pressure_pa; }},
+    {"ideal_delta_v_km_s", [](const TrajectoryRow& r) { return r.ideal_delta_v_m_s / 1000.0; }},
+    {"gravity_loss_km_s", [](const TrajectoryRow& r) { return r.gravity_loss_m_s / 1000.0; }},
+    {"drag_loss_km_s", [](const TrajectoryRow& r) { return r.drag_loss_m_s / 1000.0; }},
+    {"steering_loss_km_s", [](const TrajectoryRow& r) { return r.steering_loss_m_s / 1000.0; }},
+    {"back_pressure_loss_km_s", [](const TrajectoryRow& r) { return r.back_pressure_loss_m_s / 1000.0; }},
+    {"acceleration_g", [](const TrajectoryRow& r) { return r.acceleration_g; }},
+};
+
+}  // namespace
+
 std::string_view trajectory_csv_header() {
-  // The contract's thirteen columns, then the extras: the velocity budget so far and the sensed
-  // acceleration (solve/solve_mission.h, TrajectoryRow).
-  return "stage,time_s,speed_km_s,flight_path_angle_rad,altitude_km,range_km,mass_kg,alpha_rad,thrust_n,"
-         "drag_n,lift_n,mach,dynamic_pressure_pa,"
-         "ideal_delta_v_km_s,gravity_loss_km_s,drag_loss_km_s,steering_loss_km_s,back_pressure_loss_km_s,"
-         "acceleration_g";
+  static const std::string header = [] {
+    std::string out = "stage";
+    for (const Column& c : kColumns) out += "," + std::string(c.name);
+    return out;
+  }();
+  return header;
 }
 
 std::string format_trajectory_row(const TrajectoryRow& row, std::string_view stage_id) {
   fmt::memory_buffer line;
   // Stage ids match [a-z][a-z0-9_]*, so the column never needs CSV quoting.
   line.append(stage_id);
-  append_csv_state(line, row.state);
-  append_csv_number(line, row.alpha_rad);
-  append_csv_number(line, row.thrust_n);
-  append_csv_number(line, row.drag_n);
-  append_csv_number(line, row.lift_n);
-  append_csv_number(line, row.mach);
-  append_csv_number(line, row.dynamic_pressure_pa);
-  append_csv_number(line, row.ideal_delta_v_m_s / 1000.0);
-  append_csv_number(line, row.gravity_loss_m_s / 1000.0);
-  append_csv_number(line, row.drag_loss_m_s / 1000.0);
-  append_csv_number(line, row.steering_loss_m_s / 1000.0);
-  append_csv_number(line, row.back_pressure_loss_m_s / 1000.0);
-  append_csv_number(line, row.acceleration_g);
+  for (const Column& c : kColumns) append_csv_number(line, c.value(row));
   return fmt::to_string(line);
 }
 
