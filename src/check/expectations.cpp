@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "settings/si_units.h"
+#include "loader/si_units.h"
 
 namespace ascent {
 namespace {

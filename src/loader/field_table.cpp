@@ -888,10 +888,11 @@ units::Kind varied_kind(StageField field) {
 
 const std::vector<GoalSpec>& goals() {
   static const std::vector<GoalSpec> specs = {
-      {"flight_path_angle", GoalKind::flight_path_angle, Kind::angle, 1e-6},
-      {"altitude", GoalKind::altitude, Kind::length, 1.0},
-      {"speed", GoalKind::speed, Kind::speed, 1e-3},
-      {"range", GoalKind::range, Kind::length, 1.0},
+      {"flight_path_angle", GoalKind::flight_path_angle, Kind::angle, 1e-6,
+       [](const State& s) { return s.flight_path_angle_rad; }},
+      {"altitude", GoalKind::altitude, Kind::length, 1.0, [](const State& s) { return s.altitude_m; }},
+      {"speed", GoalKind::speed, Kind::speed, 1e-3, [](const State& s) { return s.speed_m_s; }},
+      {"range", GoalKind::range, Kind::length, 1.0, [](const State& s) { return s.range_m; }},
   };
   return specs;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "loader/settings_access.h"
+#include "physics/state.h"
 #include "settings/mission_settings.h"
 #include "units/quantity.h"
 
@@ -201,7 +202,8 @@ struct GoalSpec {
   std::string_view key;
   GoalKind goal;
   units::Kind unit;
-  double default_tolerance;  // SI
+  double default_tolerance;          // SI
+  double (*of)(const State& state);  // the goal quantity of a flown state, SI
 };
 const std::vector<GoalSpec>& goals();
 const GoalSpec& goal_spec(GoalKind goal);

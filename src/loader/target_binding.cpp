@@ -40,6 +40,13 @@ StageParameter varied_parameter(const Checked& path, const MissionSettings& m, c
   return p;
 }
 
+// "flight_path_angle, altitude, speed, range": every goal key, in the table's order.
+std::string all_goal_keys() {
+  std::string out;
+  for (const GoalSpec& g : goals()) out += (out.empty() ? "" : ", ") + std::string(g.key);
+  return out;
+}
+
 std::string goal_keys_text(const std::vector<TargetGoal>& goals) {
   std::string out;
   for (const TargetGoal& g : goals) out += (out.empty() ? "" : ", ") + std::string(goal_spec(g.kind).key);
@@ -100,7 +107,7 @@ void bind_newton_form(const BlockReader& r, TargetSettings& t) {
     fail_semantic(vary,
                   fmt::format("{} paths for {} goal{} ({})", t.vary.size(), t.goals.size(), t.goals.size() == 1 ? "" : "s",
                               goal_keys_text(t.goals)),
-                  "as many goals (of flight_path_angle, altitude, speed, range) as paths in vary");
+                  "as many goals (of " + all_goal_keys() + ") as paths in vary");
   }
   if (const Checked* guesses = r.member("guesses")) {
     fail_semantic(*guesses, "guesses beside a list in vary",

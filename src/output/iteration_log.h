@@ -22,7 +22,7 @@ namespace ascent {
 
 // Newton's method (a list in `vary`) logs every flight on one line:
 //   targets.1 [burn1.tilt.amplitude, burn2.tilt.amplitude]  trial 3: values [-0.006, -0.00703], residuals [1e-07, -3.5]
-// with the residuals in the order of the goals (flight_path_angle, altitude, speed, range).
+// with the residuals in the order of the goals (the field table's goals() order).
 // The lines (without newlines) that one trial adds to the log. `vary_path` is the target's
 // `vary` as written (for a list, "[a, b]").
 std::vector<std::string> format_trial_lines(const TrialEvent& trial, const std::string& vary_path);

@@ -4,7 +4,7 @@
 #include "loader/load_mission.h"
 #include "output/injection_output.h"
 #include "output/json_writer.h"
-#include "settings/si_units.h"
+#include "loader/si_units.h"
 #include "output/vehicle_report.h"
 
 namespace ascent {

@@ -4,7 +4,7 @@
 
 #include "output/failure_message.h"
 #include "output/injection_output.h"
-#include "settings/si_units.h"
+#include "loader/si_units.h"
 #include "output/text_table.h"
 #include "output/vehicle_report.h"
 

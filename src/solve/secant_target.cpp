@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "settings/si_units.h"
+#include "loader/si_units.h"
 #include "solve/flight_failure.h"
 #include "solve/secant.h"
 

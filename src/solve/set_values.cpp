@@ -11,7 +11,7 @@ namespace {
 // The values the vehicle form derives the stages of motion from (the loader and the sweep let a
 // target or a case vary no other value the vehicle sets).
 bool feeds_derivation(const MissionValue& v) {
-  return v.place == MissionValue::Place::vehicle_payload || v.parameter.field == StageField::duration;
+  return v.place != MissionValue::Place::stage_field || v.parameter.field == StageField::duration;
 }
 
 // Empty, or why the stages cannot be derived (a burn longer than its propellant lasts).
@@ -30,9 +30,13 @@ std::string set_values(std::vector<StageSettings>& stages, VehicleSettings* vehi
                        const std::vector<MissionValue>& values, RangeChecks checks) {
   bool derive = false;
   for (const MissionValue& v : values) {
+    if (v.place != MissionValue::Place::stage_field && vehicle == nullptr) {
+      throw std::logic_error("set_values: a vehicle value without a vehicle");
+    }
     if (v.place == MissionValue::Place::vehicle_payload) {
-      if (vehicle == nullptr) throw std::logic_error("set_values: a payload without a vehicle");
       vehicle->payload_kg = v.value;
+    } else if (v.place == MissionValue::Place::vehicle_stage) {
+      v.vehicle_member.set(&vehicle->stages.at(v.vehicle_stage), v.value);
     } else {
       set_stage_parameter(stages[v.parameter.stage_index], v.parameter.field, v.value);
       // The derivation takes every stage's duration from the vehicle's plan.

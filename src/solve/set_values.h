@@ -10,19 +10,26 @@
 #include <string>
 #include <vector>
 
+#include "loader/settings_access.h"
 #include "settings/mission_settings.h"
 
 namespace ascent {
 
-// A value to write: a field of a stage of motion (what a target varies), or the vehicle's payload.
+// A value to write: a field of a stage of motion (what a target varies), the vehicle's payload,
+// or a number of one of the vehicle's stages (its isp, a mass: the field table's member).
 struct MissionValue {
-  enum class Place { stage_field, vehicle_payload };
+  enum class Place { stage_field, vehicle_payload, vehicle_stage };
   Place place = Place::stage_field;
-  StageParameter parameter;  // with stage_field
-  double value = 0.0;        // SI
+  StageParameter parameter;         // with stage_field
+  double value = 0.0;               // SI
+  std::size_t vehicle_stage = 0;    // with vehicle_stage: which one, and its member
+  loader::NumberAccess vehicle_member;
 
-  static MissionValue stage(StageParameter parameter, double value) { return {Place::stage_field, parameter, value}; }
-  static MissionValue payload(double payload_kg) { return {Place::vehicle_payload, {}, payload_kg}; }
+  static MissionValue stage(StageParameter parameter, double value) { return {Place::stage_field, parameter, value, 0, {}}; }
+  static MissionValue payload(double payload_kg) { return {Place::vehicle_payload, {}, payload_kg, 0, {}}; }
+  static MissionValue of_vehicle_stage(std::size_t stage, loader::NumberAccess member, double value) {
+    return {Place::vehicle_stage, {}, value, stage, member};
+  }
 };
 
 // Which ranges set_values() checks besides the derivation. Their order is part of the messages: a

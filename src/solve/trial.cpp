@@ -6,22 +6,13 @@
 
 #include <fmt/format.h>
 
-#include "settings/si_units.h"
+#include "loader/field_table.h"
+#include "loader/si_units.h"
 #include "solve/flight_failure.h"
 #include "vehicle/derive_stages.h"
 
 namespace ascent {
 namespace {
-
-double goal_quantity(GoalKind goal, const State& state) {
-  switch (goal) {
-    case GoalKind::flight_path_angle: return state.flight_path_angle_rad;
-    case GoalKind::altitude: return state.altitude_m;
-    case GoalKind::speed: return state.speed_m_s;
-    case GoalKind::range: return state.range_m;
-  }
-  return std::nan("");
-}
 
 // "trial value 122 is out of range: ..." for the secant method's one value; "trial values
 // (burn1.duration = 122 s) are out of range: ..." for a list.
@@ -54,7 +45,7 @@ const TrialResult& TargetTrials::fly(const std::vector<double>& values) {
     return fail(outcome.termination, trial_failure_text(mission_, outcome));
   }
   for (std::size_t i = 0; i < target_.goals.size(); ++i) {
-    result_.residuals[i] = goal_quantity(target_.goals[i].kind, outcome.state) - target_.goals[i].value;
+    result_.residuals[i] = loader::goal_spec(target_.goals[i].kind).of(outcome.state) - target_.goals[i].value;
   }
   result_.failure.reset();
   result_.failure_reason.clear();

@@ -22,24 +22,19 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
   outcome_.reason.clear();
   outcome_.target_values.clear();
 
-  // The stage values and the payload through set_values(), which derives the vehicle form's
+  // The stage values and the vehicle's through set_values(), which derives the vehicle form's
   // stages again when one of them requires it (a case varies none of the values the derivation
   // overwrites); the rest, which no derivation reads, after.
   stage_values_.clear();
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    const SettingsPath& path = plan_.columns[j].path;
-    if (path.place == Place::stage_field) {
-      stage_values_.push_back(MissionValue::stage({path.index, path.stage_field}, values_[j]));
-    }
-    if (path.place == Place::vehicle_payload) stage_values_.push_back(MissionValue::payload(values_[j]));
+    if (auto value = mission_value(plan_.columns[j].path, values_[j])) stage_values_.push_back(*value);
   }
   if (std::string problem = set_values(mission_, stage_values_, RangeChecks::none); !problem.empty()) {
     outcome_.reason = "the vehicle cannot fly: " + problem;
     return outcome_;
   }
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    const SettingsPath& path = plan_.columns[j].path;
-    if (path.place != Place::stage_field && path.place != Place::vehicle_payload) write_value(mission_, path, values_[j]);
+    if (!mission_value(plan_.columns[j].path, values_[j])) write_value(mission_, plan_.columns[j].path, values_[j]);
   }
   outcome_.reason = settings_out_of_range(mission_);
   if (!outcome_.reason.empty()) return outcome_;

@@ -36,11 +36,6 @@ bool is_targets_own(const MissionSettings& mission, const loader::NumberPath& p)
   return false;
 }
 
-// A stage of motion's own duration (not its tilt window's): in the vehicle form, the propellant left.
-bool is_stage_duration(const loader::NumberPath& p) {
-  return p.in_stage() && p.route.size() == 1 && p.field->key == "duration";
-}
-
 // In the vehicle form a stage's masses, flows, thrusts and diameter come from the vehicle.
 bool derived_in_vehicle_form(const MissionSettings& mission, const loader::NumberPath& p) {
   const auto field = stage_field_of(p);
@@ -161,15 +156,17 @@ double read_value(const MissionSettings& mission, const SettingsPath& path) {
   throw std::logic_error("sweep: a target field of no known kind");
 }
 
+std::optional<MissionValue> mission_value(const SettingsPath& path, double value) {
+  if (path.place != Place::number) return std::nullopt;
+  const loader::NumberPath& p = path.number;
+  if (const auto field = stage_field_of(p)) return MissionValue::stage({p.stage_index(), *field}, value);
+  if (!p.in_vehicle()) return std::nullopt;
+  if (p.route.size() == 1) return MissionValue::payload(value);  // the vehicle block's own number
+  return MissionValue::of_vehicle_stage(p.route.back().item, p.field->number, value);
+}
+
 void write_value(MissionSettings& mission, const SettingsPath& path, double value) {
-  if (path.place == Place::number) {
-    path.number.write(mission, value);
-    // The vehicle's plan keeps each stage of motion's duration for deriving the stages again.
-    if (mission.vehicle && is_stage_duration(path.number)) {
-      mission.vehicle->motion.at(path.number.stage_index()).duration_s = value;
-    }
-    return;
-  }
+  if (path.place == Place::number) return path.number.write(mission, value);
   TargetSettings& t = mission.targets[path.index];
   switch (path.target_field) {
     case TargetField::goal_value: t.goals.at(path.item).value = value; return;
@@ -180,9 +177,5 @@ void write_value(MissionSettings& mission, const SettingsPath& path, double valu
   throw std::logic_error("sweep: a target field of no known kind");
 }
 
-bool changes_vehicle(const MissionSettings& mission, const SettingsPath& path) {
-  if (path.place != Place::number) return false;
-  return path.number.in_vehicle() || (mission.vehicle && is_stage_duration(path.number));
-}
 
 }  // namespace ascent::sweep

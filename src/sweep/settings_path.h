@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "loader/number_paths.h"
 #include "loader/range_check.h"
 #include "settings/mission_settings.h"
+#include "solve/set_values.h"
 #include "units/quantity.h"
 
 namespace ascent::sweep {
@@ -50,14 +52,14 @@ SettingsPath resolve_settings_path(const MissionSettings& mission, std::string_v
 // The value at `path`, SI.
 double read_value(const MissionSettings& mission, const SettingsPath& path);
 
-// Writes `value` (SI; an integer field takes it truncated, the caller has checked it). A vehicle
-// value (changes_vehicle) leaves the stages of motion stale until derive_stages(mission)
-// (vehicle/derive_stages.h); a duration is then written into the vehicle's plan too.
-void write_value(MissionSettings& mission, const SettingsPath& path, double value);
+// The value at `path` as set_values() (solve/set_values.h) writes it, when it is a stage of
+// motion's value or the vehicle's: those the vehicle form derives its stages from, or that the
+// derivation rewrites. None for the rest, which write_value() writes.
+std::optional<MissionValue> mission_value(const SettingsPath& path, double value);
 
-// True for the values whose change requires the stages of motion to be derived again: the
-// vehicle's, and in the vehicle form a stage's duration (the propellant a burn leaves).
-bool changes_vehicle(const MissionSettings& mission, const SettingsPath& path);
+// Writes `value` (SI; an integer field takes it truncated, the caller has checked it). For a
+// value mission_value() takes, use set_values() instead, which keeps the stages derived.
+void write_value(MissionSettings& mission, const SettingsPath& path, double value);
 
 using loader::settings_out_of_range;
 

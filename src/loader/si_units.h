@@ -1,4 +1,5 @@
-// Names of the SI units ascent computes in, for messages and reports that show SI values.
+// Names of the SI units ascent computes in, for messages and reports that show SI values: the
+// field table's kinds (loader/field_table.h) by their SI unit, so no list repeats them.
 #pragma once
 
 #include "settings/mission_settings.h"
