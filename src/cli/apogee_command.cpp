@@ -4,9 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/input_error.h"
 #include "cli/exit_status.h"
 #include "cli/quantity_option.h"
-#include "loader/load_mission.h"
 #include "output/apogee_table.h"
 #include "settings/mission_settings.h"
 #include "sweep/vary_spec.h"

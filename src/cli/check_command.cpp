@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "check/expectations.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "loader/load_mission.h"
+#include "base/input_error.h"
 
 #ifndef ASCENT_DATA_FROM_BIN
 #define ASCENT_DATA_FROM_BIN "../share/ascent"

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "cli/apogee_command.h"
 #include "cli/atmosphere_command.h"
 #include "cli/check_command.h"
@@ -18,7 +19,6 @@
 #include "cli/study_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
-#include "loader/load_mission.h"
 #include "output/output_folder.h"
 
 namespace ascent {

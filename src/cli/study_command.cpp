@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "cli/default_missions.h"
 #include "cli/exit_status.h"
 #include "loader/load_mission.h"

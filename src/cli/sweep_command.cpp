@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
 #include "cli/progress_line.h"

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "cli/exit_status.h"
 #include "loader/load_mission.h"
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
+#include "base/input_error.h"
 #include "loader/checked.h"
 #include "loader/field_table.h"
-#include "loader/load_mission.h"
 
 namespace ascent::loader {
 

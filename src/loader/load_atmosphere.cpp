@@ -5,6 +5,7 @@
 #include <yaml-cpp/node/detail/impl.h>
 #include <yaml-cpp/node/impl.h>
 
+#include "base/input_error.h"
 #include "loader/block_reader.h"
 #include "loader/field_table.h"
 #include "loader/load_mission.h"

@@ -12,6 +12,7 @@
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/node/impl.h>
 
+#include "base/input_error.h"
 #include "loader/bind.h"
 #include "loader/field_table.h"
 #include "loader/overrides.h"

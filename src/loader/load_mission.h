@@ -1,7 +1,7 @@
-// The only part of ascent that knows YAML: mission text -> MissionSettings, or an InputError.
+// The only part of ascent that knows YAML: mission text -> MissionSettings, or an InputError
+// (base/input_error.h).
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,31 +11,6 @@
 namespace ascent {
 
 class JsonWriter;
-
-// Bad input: names the file, line and column, the path of the value, what was found and what
-// was expected. Every such error ends the program with exit status 2.
-class InputError : public std::runtime_error {
- public:
-  enum class Kind { unreadable, syntax, shape, semantic };
-  InputError(Kind kind, std::string file, int line, int column, std::string path, std::string found,
-             std::string expected);
-  Kind kind() const { return kind_; }
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }      // 1-based; 0 when not tied to a place in the file
-  int column() const { return column_; }  // 1-based
-  const std::string& path() const { return path_; }
-  const std::string& found() const { return found_; }
-  const std::string& expected() const { return expected_; }
-
- private:
-  Kind kind_;
-  std::string file_;
-  int line_;
-  int column_;
-  std::string path_;
-  std::string found_;
-  std::string expected_;
-};
 
 // One `--set PATH=VALUE`, VALUE read as a YAML scalar.
 struct Override {

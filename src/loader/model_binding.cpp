@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "loader/yaml_scalar.h"
 #include "physics/csv_table.h"
 

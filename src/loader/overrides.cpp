@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/node/impl.h>
 
+#include "base/input_error.h"
 #include "loader/suggest.h"
 #include "loader/yaml_scalar.h"
 

@@ -4,11 +4,11 @@
 // come from the table; loading the result gives the same settings (a unit test holds it to that).
 #include <stdexcept>
 
+#include "base/json_writer.h"
 #include "loader/bind.h"
 #include "loader/checked.h"
 #include "loader/field_table.h"
 #include "loader/load_mission.h"
-#include "output/json_writer.h"
 #include "vehicle/derive_stages.h"
 
 namespace ascent {

@@ -3,9 +3,9 @@
 // kind spelled out in a pattern; every block forbids keys it does not list.
 #include <vector>
 
+#include "base/json_writer.h"
 #include "loader/field_table.h"
 #include "loader/load_mission.h"
-#include "output/json_writer.h"
 
 namespace ascent {
 

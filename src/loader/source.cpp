@@ -12,7 +12,7 @@
 #include <yaml-cpp/node/parse.h>
 #include <yaml-cpp/parser.h>
 
-#include "loader/load_mission.h"
+#include "base/input_error.h"
 
 namespace ascent::loader {
 

@@ -11,6 +11,7 @@
 #include <yaml-cpp/node/impl.h>
 #include <yaml-cpp/node/iterator.h>
 
+#include "base/input_error.h"
 #include "loader/field_table.h"
 #include "loader/suggest.h"
 #include "loader/yaml_scalar.h"

@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include "output/json_writer.h"
+#include "base/json_writer.h"
 #include "units/quantity.h"
 
 namespace ascent::loader {

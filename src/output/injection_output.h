@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "output/json_writer.h"
+#include "base/json_writer.h"
 #include "settings/mission_settings.h"
 #include "solve/summary.h"
 

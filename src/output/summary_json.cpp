@@ -3,7 +3,7 @@
 #include "analysis/angle_of_attack_watch.h"
 #include "loader/load_mission.h"
 #include "output/injection_output.h"
-#include "output/json_writer.h"
+#include "base/json_writer.h"
 #include "settings/si_units.h"
 #include "output/vehicle_report.h"
 

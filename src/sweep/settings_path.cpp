@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "loader/field_table.h"
-#include "loader/load_mission.h"
 #include "loader/suggest.h"
 #include "loader/yaml_scalar.h"
 #include "solve/stage_parameter.h"

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "loader/load_mission.h"
+#include "base/input_error.h"
 
 namespace ascent::sweep {
 

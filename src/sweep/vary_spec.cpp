@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "loader/load_mission.h"
+#include "base/input_error.h"
 #include "loader/yaml_scalar.h"
 #include "sweep/draws.h"
 #include "units/quantity.h"

@@ -40,9 +40,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "base/input_error.h"
+#include "base/json_writer.h"
 #include "check/expectations.h"
 #include "loader/load_mission.h"
-#include "output/json_writer.h"
 #include "output/summary_json.h"
 #include "output/text_report.h"
 #include "output/trajectory_csv.h"

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
 

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "loader/load_mission.h"
+#include "base/input_error.h"
 #include "loader_test_support.h"
 
 namespace ascent {

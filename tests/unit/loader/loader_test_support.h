@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/input_error.h"
 #include "loader/load_mission.h"
 
 namespace ascent::testing {

@@ -13,9 +13,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "base/input_error.h"
+#include "base/json_writer.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
-#include "output/json_writer.h"
 
 namespace ascent {
 namespace {

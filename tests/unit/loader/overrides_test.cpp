@@ -8,6 +8,7 @@
 // the comparison; messages are compared whole.
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
 

@@ -6,9 +6,9 @@
 // (fmt), so reading them back gives the same doubles, and == is the comparison throughout.
 #include <gtest/gtest.h>
 
+#include "base/json_writer.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
-#include "output/json_writer.h"
 
 namespace ascent {
 namespace {

@@ -10,6 +10,7 @@
 // vehicles sit 1 N either side of it. Messages are compared whole.
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
 

@@ -8,9 +8,9 @@
 // loader's exact factors), so == throughout.
 #include <gtest/gtest.h>
 
+#include "base/json_writer.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
-#include "output/json_writer.h"
 
 namespace ascent {
 namespace {

@@ -10,9 +10,10 @@
 // the test's), the round trip with == (shortest round-trip numbers), messages whole.
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
+#include "base/json_writer.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"
-#include "output/json_writer.h"
 
 namespace ascent {
 namespace {

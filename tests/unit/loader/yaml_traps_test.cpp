@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
 #include "loader/field_table.h"
 #include "loader/load_mission.h"
 #include "loader_test_support.h"

@@ -1,4 +1,4 @@
-#include "output/json_writer.h"
+#include "base/json_writer.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,7 +2,9 @@
 //   FILE:LINE:COL: PATH: found FOUND, expected EXPECTED
 // LINE:COL is left out when the error is not tied to a place (a missing file, a --set value),
 // PATH when it concerns the whole file (a YAML syntax error, an empty file).
-#include "loader/load_mission.h"
+#include "base/input_error.h"
+
+#include <utility>
 
 #include <fmt/format.h>
 

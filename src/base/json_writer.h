@@ -1,5 +1,6 @@
 // A minimal streaming JSON writer: deterministic output (C locale, fmt's shortest round-trip
-// doubles, non-finite numbers as null), two-space indentation, keys in the order written.
+// doubles, non-finite numbers as null), two-space indentation, keys in the order written. The loader
+// (schema, resolved mission) and the outputs both write JSON, so it sits below both.
 #pragma once
 
 #include <cstdint>
