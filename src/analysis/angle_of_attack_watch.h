@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "solve/summary.h"
+#include "base/angle_of_attack_warning.h"
 
 namespace ascent {
 

@@ -4,10 +4,8 @@
 // report's hand work after a run: Eq. (25)-(26) by hand, Fig. 3 read for the apogee.
 #pragma once
 
-#include <vector>
-
-#include "settings/mission_settings.h"
-#include "solve/summary.h"
+#include "base/injection_record.h"
+#include "base/state_record.h"
 
 namespace ascent {
 
@@ -22,10 +20,5 @@ struct InjectionSite {
 // `final` is the stationary-Earth state at injection (speed v', flight-path angle psi, altitude);
 // `launch_azimuth_rad` is a0. The orbit is the one through the inertial state at R + altitude.
 Injection injection_at(const InjectionSite& site, const StateRecord& final, double launch_azimuth_rad);
-
-// One injection per launch azimuth of the mission's launch_site, for the flight `summary`
-// describes (its final state; y1 from the end of the rotation stage); empty without a
-// launch_site or a completed final flight.
-std::vector<Injection> launch_site_injections(const MissionSettings& mission, const Summary& summary);
 
 }  // namespace ascent

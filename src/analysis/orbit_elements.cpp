@@ -5,15 +5,6 @@
 
 namespace ascent {
 
-const char* orbit_kind_name(OrbitKind kind) {
-  switch (kind) {
-    case OrbitKind::closed: return "closed";
-    case OrbitKind::suborbital: return "suborbital";
-    case OrbitKind::escape: return "escape";
-  }
-  return "unknown";
-}
-
 OrbitElements orbit_from_state(double mu_m3_s2, double radius_m, double speed_m_s, double flight_path_angle_rad,
                                double surface_radius_m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -1,11 +1,9 @@
 // The two-body orbit through a state: what an injection state means once the vehicle coasts.
 #pragma once
 
+#include "base/orbit_kind.h"
+
 namespace ascent {
-
-enum class OrbitKind { closed, suborbital, escape };
-
-const char* orbit_kind_name(OrbitKind kind);  // "closed", "suborbital", "escape"
 
 struct OrbitElements {
   OrbitKind kind = OrbitKind::closed;

@@ -3,8 +3,8 @@
 
 #include <cstddef>
 
+#include "base/termination.h"
 #include "physics/state.h"
-#include "solve/summary.h"
 
 namespace ascent {
 

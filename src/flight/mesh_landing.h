@@ -10,12 +10,12 @@
 #include <cstddef>
 #include <vector>
 
+#include "base/termination.h"
 #include "flight/apex.h"
 #include "integrate/event_location.h"
 #include "integrate/rk4_events.h"
 #include "physics/loss_budget.h"
 #include "physics/state.h"
-#include "solve/summary.h"
 
 namespace ascent {
 

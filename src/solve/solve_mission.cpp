@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "analysis/angle_of_attack_watch.h"
-#include "analysis/injection.h"
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
 #include "physics/forces.h"
@@ -15,6 +14,7 @@
 #include "physics/state.h"
 #include "settings/si_units.h"
 #include "settings/staging_mass.h"
+#include "solve/launch_site_injections.h"
 #include "solve/newton.h"
 #include "solve/payload_capability.h"
 #include "solve/secant.h"

@@ -6,38 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "analysis/orbit_elements.h"
+#include "base/angle_of_attack_warning.h"
+#include "base/injection_record.h"
+#include "base/state_record.h"
+#include "base/termination.h"
 
 namespace ascent {
-
-enum class Termination {
-  ok,
-  ground_impact,           // altitude below zero after lift-off
-  no_lift_off,             // at rest on the ground with thrust not above weight (flight/lift_off.h)
-  mass_exhausted,          // mass not positive during a flight
-  non_finite_state,        // a state component became NaN or infinite
-  equal_residuals,         // secant step with y == y_prev: the next iterate is undefined
-  max_iterations,          // the secant method did not converge in max_iterations updates
-  parameter_out_of_range,  // a trial drove a duration or a mass out of its range
-  goal_missed,             // the step converged but the goal misses by more than goal_tolerance
-  singular_jacobian,       // Newton's method: the goals do not depend independently on the values
-  runaway_step,            // a secant step far beyond the guesses' scale (solve/secant.h): not flown
-  integration_failed,      // dopri5: the step size fell to rounding before the tolerance was met
-  capability_not_bracketed,  // the capability bracket's lower payload misses the goal, or its upper one reaches it
-};
-
-// "ok", "ground_impact", ...: the stable machine-readable name written into summary.json.
-const char* termination_name(Termination termination);
-
-// The state at a point of the flight, SI.
-struct StateRecord {
-  double time_s = 0.0;
-  double speed_m_s = 0.0;
-  double flight_path_angle_rad = 0.0;
-  double altitude_m = 0.0;
-  double range_m = 0.0;
-  double mass_kg = 0.0;
-};
 
 // One trial of the secant method (solve/secant.h).
 struct Iterate {
@@ -103,35 +77,6 @@ struct FlightEvents {
   Peak max_dynamic_pressure_pa;
   Peak max_acceleration_g;  // |thrust + lift + drag| / M over g0 = 9.80665 m/s^2
   Peak max_q_alpha_pa_rad;
-};
-
-// The final state as an inertial observer sees it (Eq. 25-26, generalised to any flight-path
-// angle) and the two-body orbit it enters, for one launch azimuth (analysis/injection.h). A
-// post-hoc correction, like the report's: an approximation of about 1e-3 on speed.
-struct Injection {
-  double launch_azimuth_rad = 0.0;              // a0, from north through east
-  double rotation_speed_m_s = 0.0;              // v0 = omega_E (R + y1) cos L0
-  double inertial_speed_m_s = 0.0;
-  double inertial_flight_path_angle_rad = 0.0;
-  double inertial_azimuth_rad = 0.0;            // 0 to 2 pi, from north through east
-  double inclination_rad = 0.0;                 // cos i = sin a cos L0 (Eq. 26)
-  OrbitKind orbit = OrbitKind::closed;
-  double semi_major_axis_m = 0.0;               // negative for an escape orbit
-  double eccentricity = 0.0;
-  double perigee_altitude_m = 0.0;              // below 0 for a suborbital one
-  double apogee_altitude_m = 0.0;               // NaN for an escape orbit
-  double period_s = 0.0;                        // NaN unless closed
-};
-
-// The final flight flew at an angle of attack outside the range where the aerodynamic fits hold
-// while q mattered (analysis/angle_of_attack_watch.h): a warning, not a failure.
-struct AngleOfAttackWarning {
-  std::string stage;
-  double start_time_s = 0.0;  // the episode's first and last mesh points beyond the limit
-  double end_time_s = 0.0;
-  double time_s = 0.0;        // where |alpha| was largest in it
-  double alpha_rad = 0.0;     // there
-  double dynamic_pressure_pa = 0.0;  // there
 };
 
 // One payload the capability search flew (solve/payload_capability.h).

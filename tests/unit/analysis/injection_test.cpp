@@ -1,5 +1,5 @@
-// The summary's injection (analysis/injection.h) against hand computations and the report's
-// Earth-rotation example.
+// The summary's injection (analysis/injection.h, solve/launch_site_injections.h) against hand
+// computations and the report's Earth-rotation example.
 // - Vis-viva and the angular momentum by hand: a = mu / (2 mu/r - v^2), h = r v cos(psi),
 //   e = sqrt(1 - h^2 / (mu a)), r_p = a (1 - e), r_a = a (1 + e), T = 2 pi sqrt(a^3 / mu).
 // - The inclination two ways: Eq. (26) (cos i = sin a cos L0, the spherical triangle of the
@@ -16,6 +16,7 @@
 //   run 187.06-352.94 and 194.91-345.09, asserted to half a grid step.
 // Tolerances: 1e-9 relative for closed forms (a few roundings), 1e-12 rad for angles.
 #include "analysis/injection.h"
+#include "solve/launch_site_injections.h"
 
 #include <cmath>
 

@@ -1,0 +1,27 @@
+// The injection as the results record it. analysis/injection.h computes it, the solve stores it
+// in its summary, the outputs and the checks read it: a plain record below all of them.
+#pragma once
+
+#include "base/orbit_kind.h"
+
+namespace ascent {
+
+// The final state as an inertial observer sees it (Eq. 25-26, generalised to any flight-path
+// angle) and the two-body orbit it enters, for one launch azimuth (analysis/injection.h). A
+// post-hoc correction, like the report's: an approximation of about 1e-3 on speed.
+struct Injection {
+  double launch_azimuth_rad = 0.0;              // a0, from north through east
+  double rotation_speed_m_s = 0.0;              // v0 = omega_E (R + y1) cos L0
+  double inertial_speed_m_s = 0.0;
+  double inertial_flight_path_angle_rad = 0.0;
+  double inertial_azimuth_rad = 0.0;            // 0 to 2 pi, from north through east
+  double inclination_rad = 0.0;                 // cos i = sin a cos L0 (Eq. 26)
+  OrbitKind orbit = OrbitKind::closed;
+  double semi_major_axis_m = 0.0;               // negative for an escape orbit
+  double eccentricity = 0.0;
+  double perigee_altitude_m = 0.0;              // below 0 for a suborbital one
+  double apogee_altitude_m = 0.0;               // NaN for an escape orbit
+  double period_s = 0.0;                        // NaN unless closed
+};
+
+}  // namespace ascent
