@@ -11,6 +11,8 @@
 #include "base/input_error.h"
 #include "loader/yaml_scalar.h"
 #include "physics/csv_table.h"
+#include "physics/table_aerodynamics.h"
+#include "physics/table_atmosphere.h"
 
 namespace ascent::loader {
 
@@ -76,8 +78,8 @@ void bind_models(const BlockReader& env, const std::string& mission_file, Enviro
   } else if (e.atmosphere == AtmosphereModel::table) {
     const BlockReader m = env.model_block("atmosphere");
     e.atmosphere_table_file = table_path(m, mission_file);
-    e.atmosphere_table = read_table<TableAtmosphere>(m, e.atmosphere_table_file, parse_atmosphere_table,
-                                                     "altitude_km, pressure_pa, density_kg_m3");
+    e.atmosphere_table = read_table<AtmosphereTableSettings>(m, e.atmosphere_table_file, parse_atmosphere_table,
+                                                             "altitude_km, pressure_pa, density_kg_m3");
   }
 
   e.aerodynamics = value_named(aerodynamics_choices(), env.model_name("aerodynamics"));
@@ -91,8 +93,8 @@ void bind_models(const BlockReader& env, const std::string& mission_file, Enviro
   } else if (e.aerodynamics == AerodynamicsModel::table) {
     const BlockReader m = env.model_block("aerodynamics");
     e.aerodynamics_table_file = table_path(m, mission_file);
-    e.aerodynamics_table = read_table<TableAerodynamics>(m, e.aerodynamics_table_file, parse_aerodynamics_table,
-                                                         "mach, cd0, cdl, lift_slope");
+    e.aerodynamics_table = read_table<AerodynamicsTableSettings>(m, e.aerodynamics_table_file, parse_aerodynamics_table,
+                                                                 "mach, cd0, cdl, lift_slope");
   }
 }
 

@@ -9,7 +9,7 @@ std::vector<double> aerodynamic_branch_mach(const EnvironmentSettings& environme
       mach = {rally6::kLowerBranchMach, rally6::kUpperBranchMach, rally6::kLiftBranchMach};
       break;
     case AerodynamicsModel::table:
-      for (const AeroTableRow& row : environment.aerodynamics_table->rows()) mach.push_back(row.mach);
+      for (const AeroTableRow& row : environment.aerodynamics_table->rows) mach.push_back(row.mach);
       break;
     case AerodynamicsModel::none:
     case AerodynamicsModel::constant: break;

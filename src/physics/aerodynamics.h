@@ -58,7 +58,7 @@ inline AeroCoefficients aero_coefficients(const EnvironmentSettings& environment
     case AerodynamicsModel::rally6: return rally6_coefficients(mach);
     case AerodynamicsModel::none: return {};
     case AerodynamicsModel::constant: return constant_coefficients(environment.constant_aerodynamics);
-    case AerodynamicsModel::table: return environment.aerodynamics_table->coefficients(mach);
+    case AerodynamicsModel::table: return table_coefficients(*environment.aerodynamics_table, mach);
   }
   return {};
 }

@@ -12,7 +12,7 @@ AtmosphereProfile atmosphere_profile(const EnvironmentSettings& environment, dou
     case AtmosphereModel::us1976: return us1976_profile(altitude_m);
     case AtmosphereModel::exponential:
       return exponential_profile(environment.exponential_atmosphere, environment.sea_level_pressure_pa, altitude_m);
-    case AtmosphereModel::table: return environment.atmosphere_table->profile(altitude_m);
+    case AtmosphereModel::table: return table_atmosphere_profile(*environment.atmosphere_table, altitude_m);
   }
   return vacuum_profile();
 }
@@ -29,7 +29,7 @@ std::vector<double> atmosphere_edges_m(const EnvironmentSettings& environment) {
     case AtmosphereModel::table:
       // Log-linear between rows: a kink at every row, at the first (clamped below) and a jump to
       // vacuum above the last.
-      for (const AtmosphereTableRow& row : environment.atmosphere_table->rows()) edges.push_back(row.altitude_m);
+      for (const AtmosphereTableRow& row : environment.atmosphere_table->rows) edges.push_back(row.altitude_m);
       break;
     case AtmosphereModel::vacuum:
     case AtmosphereModel::exponential: break;

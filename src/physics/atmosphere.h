@@ -21,7 +21,7 @@ inline AtmosphereSample atmosphere(const EnvironmentSettings& environment, doubl
     case AtmosphereModel::us1976: return us1976_atmosphere(altitude_m);
     case AtmosphereModel::exponential:
       return exponential_atmosphere(environment.exponential_atmosphere, environment.sea_level_pressure_pa, altitude_m);
-    case AtmosphereModel::table: return environment.atmosphere_table->sample(altitude_m);
+    case AtmosphereModel::table: return table_atmosphere(*environment.atmosphere_table, altitude_m);
   }
   return vacuum_atmosphere();
 }

@@ -2,10 +2,8 @@
 // the added models (us1976, exponential, table), the same plus a temperature, which
 // `ascent atmosphere` prints (AtmosphereProfile).
 //
-// This header includes nothing from the project on purpose, and neither do the model headers
-// built on it (us1976_atmosphere.h, exponential_atmosphere.h, table_atmosphere.h), so that
-// settings/mission_settings.h can include them to hold a model's parameters without an include
-// cycle (physics/atmosphere.h includes settings/mission_settings.h).
+// The model headers (us1976_atmosphere.h, exponential_atmosphere.h, table_atmosphere.h) build on
+// this one, not on physics/atmosphere.h: that one includes them for its dispatch.
 #pragma once
 
 #include <cmath>

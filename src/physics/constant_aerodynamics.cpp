@@ -7,14 +7,14 @@
 
 namespace ascent {
 
-void validate(const ConstantAerodynamics& model) {
+void validate(const ConstantAerodynamicsSettings& model) {
   if (!(std::isfinite(model.drag_coefficient) && model.drag_coefficient >= 0.0))
     throw std::invalid_argument("constant aerodynamics: drag_coefficient must be a finite number >= 0");
   if (!std::isfinite(model.lift_slope_per_rad))
     throw std::invalid_argument("constant aerodynamics: lift_slope must be a finite number");
 }
 
-AeroCoefficients constant_coefficients(const ConstantAerodynamics& model) {
+AeroCoefficients constant_coefficients(const ConstantAerodynamicsSettings& model) {
   AeroCoefficients c;
   c.zero_lift_drag = model.drag_coefficient;
   c.induced_drag = 0.0;

@@ -17,17 +17,17 @@ void require_positive(double value, const char* what) {
 
 }  // namespace
 
-void validate(const ExponentialAtmosphere& model) {
+void validate(const ExponentialAtmosphereSettings& model) {
   require_positive(model.density_kg_m3, "density");
   require_positive(model.scale_height_m, "scale_height");
 }
 
-void validate(const ExponentialAtmosphere& model, double sea_level_pressure_pa) {
+void validate(const ExponentialAtmosphereSettings& model, double sea_level_pressure_pa) {
   validate(model);
   require_positive(sea_level_pressure_pa, "sea_level_pressure");
 }
 
-AtmosphereProfile exponential_profile(const ExponentialAtmosphere& model, double sea_level_pressure_pa,
+AtmosphereProfile exponential_profile(const ExponentialAtmosphereSettings& model, double sea_level_pressure_pa,
                                       double altitude_m) {
   const double decay = std::exp(-altitude_m / model.scale_height_m);
   AtmosphereProfile out;
@@ -41,7 +41,7 @@ AtmosphereProfile exponential_profile(const ExponentialAtmosphere& model, double
   return out;
 }
 
-AtmosphereSample exponential_atmosphere(const ExponentialAtmosphere& model, double sea_level_pressure_pa,
+AtmosphereSample exponential_atmosphere(const ExponentialAtmosphereSettings& model, double sea_level_pressure_pa,
                                         double altitude_m) {
   const AtmosphereProfile p = exponential_profile(model, sea_level_pressure_pa, altitude_m);
   AtmosphereSample s;

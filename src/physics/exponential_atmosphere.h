@@ -8,25 +8,21 @@
 #pragma once
 
 #include "physics/atmosphere_profile.h"
+#include "settings/model_settings.h"
 
 namespace ascent {
 
 struct AtmosphereSample;  // physics/atmosphere.h
 
-struct ExponentialAtmosphere {
-  double density_kg_m3 = 0.0;   // rho0, at h = 0; the mission's `density`
-  double scale_height_m = 0.0;  // H; the mission's `scale_height`
-};
-
 // Throws std::invalid_argument naming the field unless both are finite and > 0 (and the
 // sea-level pressure, when given, too).
-void validate(const ExponentialAtmosphere& model);
-void validate(const ExponentialAtmosphere& model, double sea_level_pressure_pa);
+void validate(const ExponentialAtmosphereSettings& model);
+void validate(const ExponentialAtmosphereSettings& model, double sea_level_pressure_pa);
 
-AtmosphereProfile exponential_profile(const ExponentialAtmosphere& model, double sea_level_pressure_pa,
+AtmosphereProfile exponential_profile(const ExponentialAtmosphereSettings& model, double sea_level_pressure_pa,
                                       double altitude_m);
 
-AtmosphereSample exponential_atmosphere(const ExponentialAtmosphere& model, double sea_level_pressure_pa,
+AtmosphereSample exponential_atmosphere(const ExponentialAtmosphereSettings& model, double sea_level_pressure_pa,
                                         double altitude_m);
 
 }  // namespace ascent

@@ -1,6 +1,7 @@
 // Aerodynamic coefficients tabulated against Mach number, read from CSV with the columns mach,
 // cd0, cdl, lift_slope (see physics/csv_table.h for the format): C_D0, C_DL (the alpha^2 factor
-// of Eq. (7)) and dC_L/dalpha per radian of Eq. (8), as AeroCoefficients holds them.
+// of Eq. (7)) and dC_L/dalpha per radian of Eq. (8), as AeroCoefficients holds them; held as
+// plain data in AerodynamicsTableSettings (settings/model_settings.h).
 //
 // Evaluation at Mach M:
 //  * inside the table: each coefficient linear in M between neighbouring rows; a row's own values
@@ -17,37 +18,25 @@
 #include <vector>
 
 #include "physics/csv_table.h"
+#include "settings/model_settings.h"
 
 namespace ascent {
 
-struct AeroCoefficients;  // physics/aerodynamics.h
+struct AeroCoefficients;  // physics/aerodynamics.h, which includes this header for its dispatch
 
-struct AeroTableRow {
-  double mach = 0.0;
-  double zero_lift_drag = 0.0;      // cd0
-  double induced_drag = 0.0;        // cdl
-  double lift_slope_per_rad = 0.0;  // lift_slope
-};
+// The table of these rows. At least one row; Mach finite, >= 0 and strictly increasing;
+// coefficients finite, cd0 >= 0. Throws std::invalid_argument (with the row index) otherwise.
+AerodynamicsTableSettings make_aerodynamics_table(std::vector<AeroTableRow> rows);
 
-class TableAerodynamics {
- public:
-  // At least one row; Mach finite, >= 0 and strictly increasing; coefficients finite, cd0 >= 0.
-  // Throws std::invalid_argument (with the row index) otherwise.
-  explicit TableAerodynamics(std::vector<AeroTableRow> rows);
+std::vector<double> mach_breakpoints(const AerodynamicsTableSettings& table);  // the interior rows' Mach numbers
 
-  const std::vector<AeroTableRow>& rows() const { return rows_; }
-  std::vector<double> mach_breakpoints() const;  // the interior rows' Mach numbers
-
-  AeroTableRow interpolate(double mach) const;  // the row at `mach` (its `mach` field = the argument)
-  AeroCoefficients coefficients(double mach) const;
-
- private:
-  std::vector<AeroTableRow> rows_;
-};
+// The row at `mach` (its `mach` field = the argument), and its coefficients, by the rules above.
+AeroTableRow interpolate(const AerodynamicsTableSettings& table, double mach);
+AeroCoefficients table_coefficients(const AerodynamicsTableSettings& table, double mach);
 
 // Parses CSV text with the columns mach, cd0, cdl, lift_slope. Throws TableParseError with the
 // line: no header / unknown or missing column, a field that is not a finite number, no rows, a
 // Mach number < 0 or not above the previous row's, cd0 < 0.
-TableAerodynamics parse_aerodynamics_table(std::string_view csv_text);
+AerodynamicsTableSettings parse_aerodynamics_table(std::string_view csv_text);
 
 }  // namespace ascent

@@ -5,47 +5,50 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
-
-#include "physics/atmosphere.h"
+#include <utility>
 
 namespace ascent {
 
-TableAtmosphere::TableAtmosphere(std::vector<AtmosphereTableRow> rows) : rows_(std::move(rows)) {
-  if (rows_.size() < 2) throw std::invalid_argument("atmosphere table: needs at least two rows");
-  for (std::size_t i = 0; i < rows_.size(); ++i) {
-    const AtmosphereTableRow& r = rows_[i];
+AtmosphereTableSettings make_atmosphere_table(std::vector<AtmosphereTableRow> rows) {
+  if (rows.size() < 2) throw std::invalid_argument("atmosphere table: needs at least two rows");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const AtmosphereTableRow& r = rows[i];
     const std::string where = "atmosphere table row " + std::to_string(i + 1) + ": ";
     if (!std::isfinite(r.altitude_m)) throw std::invalid_argument(where + "altitude is not finite");
     if (!(std::isfinite(r.pressure_pa) && r.pressure_pa > 0.0))
       throw std::invalid_argument(where + "pressure must be finite and > 0");
     if (!(std::isfinite(r.density_kg_m3) && r.density_kg_m3 > 0.0))
       throw std::invalid_argument(where + "density must be finite and > 0");
-    if (i > 0 && !(r.altitude_m > rows_[i - 1].altitude_m))
+    if (i > 0 && !(r.altitude_m > rows[i - 1].altitude_m))
       throw std::invalid_argument(where + "altitude must be above the previous row's");
   }
-  for (std::size_t i = 0; i + 1 < rows_.size(); ++i) {
-    log_pressure_ratio_.push_back(std::log(rows_[i + 1].pressure_pa / rows_[i].pressure_pa));
-    log_density_ratio_.push_back(std::log(rows_[i + 1].density_kg_m3 / rows_[i].density_kg_m3));
+  AtmosphereTableSettings table;
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    table.log_pressure_ratio.push_back(std::log(rows[i + 1].pressure_pa / rows[i].pressure_pa));
+    table.log_density_ratio.push_back(std::log(rows[i + 1].density_kg_m3 / rows[i].density_kg_m3));
   }
+  table.rows = std::move(rows);
+  return table;
 }
 
-AtmosphereProfile TableAtmosphere::profile(double altitude_m) const {
+AtmosphereProfile table_atmosphere_profile(const AtmosphereTableSettings& table, double altitude_m) {
+  const std::vector<AtmosphereTableRow>& rows = table.rows;
   if (std::isnan(altitude_m)) return vacuum_profile();
-  if (altitude_m <= rows_.front().altitude_m) return ideal_gas_profile(rows_.front().pressure_pa, rows_.front().density_kg_m3);
-  if (altitude_m > rows_.back().altitude_m) return vacuum_profile();
-  if (altitude_m == rows_.back().altitude_m) return ideal_gas_profile(rows_.back().pressure_pa, rows_.back().density_kg_m3);
+  if (altitude_m <= rows.front().altitude_m) return ideal_gas_profile(rows.front().pressure_pa, rows.front().density_kg_m3);
+  if (altitude_m > rows.back().altitude_m) return vacuum_profile();
+  if (altitude_m == rows.back().altitude_m) return ideal_gas_profile(rows.back().pressure_pa, rows.back().density_kg_m3);
   // The interval [h_i, h_{i+1}) holding h: s = 0 exactly at a row, so rows come back unchanged.
-  const auto above = std::upper_bound(rows_.begin(), rows_.end(), altitude_m,
+  const auto above = std::upper_bound(rows.begin(), rows.end(), altitude_m,
                                       [](double h, const AtmosphereTableRow& r) { return h < r.altitude_m; });
-  const std::size_t i = static_cast<std::size_t>(above - rows_.begin()) - 1;
-  const AtmosphereTableRow& lo = rows_[i];
-  const double s = (altitude_m - lo.altitude_m) / (rows_[i + 1].altitude_m - lo.altitude_m);
-  return ideal_gas_profile(lo.pressure_pa * std::exp(s * log_pressure_ratio_[i]),
-                           lo.density_kg_m3 * std::exp(s * log_density_ratio_[i]));
+  const std::size_t i = static_cast<std::size_t>(above - rows.begin()) - 1;
+  const AtmosphereTableRow& lo = rows[i];
+  const double s = (altitude_m - lo.altitude_m) / (rows[i + 1].altitude_m - lo.altitude_m);
+  return ideal_gas_profile(lo.pressure_pa * std::exp(s * table.log_pressure_ratio[i]),
+                           lo.density_kg_m3 * std::exp(s * table.log_density_ratio[i]));
 }
 
-AtmosphereSample TableAtmosphere::sample(double altitude_m) const {
-  const AtmosphereProfile p = profile(altitude_m);
+AtmosphereSample table_atmosphere(const AtmosphereTableSettings& table, double altitude_m) {
+  const AtmosphereProfile p = table_atmosphere_profile(table, altitude_m);
   AtmosphereSample s;
   s.pressure_pa = p.pressure_pa;
   s.density_kg_m3 = p.density_kg_m3;
@@ -53,7 +56,7 @@ AtmosphereSample TableAtmosphere::sample(double altitude_m) const {
   return s;
 }
 
-TableAtmosphere parse_atmosphere_table(std::string_view csv_text) {
+AtmosphereTableSettings parse_atmosphere_table(std::string_view csv_text) {
   const std::vector<CsvRow> csv = parse_numeric_csv(csv_text, {"altitude_km", "pressure_pa", "density_kg_m3"});
   if (csv.size() < 2)
     throw TableParseError(csv.empty() ? 0 : csv.back().line,
@@ -71,8 +74,8 @@ TableAtmosphere parse_atmosphere_table(std::string_view csv_text) {
     rows.push_back({altitude_km * 1000.0, r.values[1], r.values[2]});
   }
   // Distinct km values can still collide after the conversion to m only in the last ulp of huge
-  // numbers; the constructor re-checks and would say so.
-  return TableAtmosphere(std::move(rows));
+  // numbers; make_atmosphere_table re-checks and would say so.
+  return make_atmosphere_table(std::move(rows));
 }
 
 }  // namespace ascent

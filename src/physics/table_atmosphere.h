@@ -1,5 +1,6 @@
 // A tabulated atmosphere: rows (altitude, pressure, density), read from CSV with the columns
-// altitude_km, pressure_pa, density_kg_m3 (see physics/csv_table.h for the format).
+// altitude_km, pressure_pa, density_kg_m3 (see physics/csv_table.h for the format), held as
+// plain data in AtmosphereTableSettings (settings/model_settings.h).
 //
 // Evaluation at geometric altitude h:
 //  * inside the table, between rows i and i+1, log(p) and log(rho) are linear in h:
@@ -13,8 +14,8 @@
 //    above the launch site gives the launch site the lowest tabulated air rather than an
 //    unbounded extrapolation);
 //  * above the last row: vacuum (p = rho = 0, c and T NaN), the convention rally6 uses above
-//    140 km. The last row itself is inside. So the model JUMPS at top_altitude_m() unless the last
-//    row is already ~vacuum; the last row is one of atmosphere_edges_m()'s events.
+//    140 km. The last row itself is inside. So the model JUMPS at the last row's altitude unless
+//    that row is already ~vacuum; the last row is one of atmosphere_edges_m()'s events.
 // c = sqrt(1.4 p / rho) and T = p / (rho R_air) from the interpolated p and rho.
 #pragma once
 
@@ -23,40 +24,23 @@
 
 #include "physics/atmosphere_profile.h"
 #include "physics/csv_table.h"
+#include "settings/model_settings.h"
 
 namespace ascent {
 
-struct AtmosphereSample;  // physics/atmosphere.h
+// The table of these rows, with its interval logarithms. At least two rows, altitudes finite and
+// strictly increasing, p and rho finite and > 0; throws std::invalid_argument (with the row
+// index) otherwise.
+AtmosphereTableSettings make_atmosphere_table(std::vector<AtmosphereTableRow> rows);
 
-struct AtmosphereTableRow {
-  double altitude_m = 0.0;  // SI here; the file's column is altitude_km
-  double pressure_pa = 0.0;
-  double density_kg_m3 = 0.0;
-};
-
-class TableAtmosphere {
- public:
-  // At least two rows, altitudes finite and strictly increasing, p and rho finite and > 0;
-  // throws std::invalid_argument (with the row index) otherwise.
-  explicit TableAtmosphere(std::vector<AtmosphereTableRow> rows);
-
-  const std::vector<AtmosphereTableRow>& rows() const { return rows_; }
-  double bottom_altitude_m() const { return rows_.front().altitude_m; }
-  double top_altitude_m() const { return rows_.back().altitude_m; }  // vacuum above: a jump
-
-  AtmosphereProfile profile(double altitude_m) const;
-  AtmosphereSample sample(double altitude_m) const;
-
- private:
-  std::vector<AtmosphereTableRow> rows_;
-  std::vector<double> log_pressure_ratio_;  // ln(p_{i+1}/p_i), one per interval
-  std::vector<double> log_density_ratio_;
-};
+// The table at geometric altitude h, by the rules above; `table` made by make_atmosphere_table().
+AtmosphereProfile table_atmosphere_profile(const AtmosphereTableSettings& table, double altitude_m);
+AtmosphereSample table_atmosphere(const AtmosphereTableSettings& table, double altitude_m);
 
 // Parses CSV text (the file's contents; the caller reads the file, relative to the mission file)
 // with the columns altitude_km, pressure_pa, density_kg_m3. Throws TableParseError with the line:
 // no header / unknown or missing column, a field that is not a finite number, fewer than two
 // rows, an altitude not above the previous row's, a pressure or density <= 0.
-TableAtmosphere parse_atmosphere_table(std::string_view csv_text);
+AtmosphereTableSettings parse_atmosphere_table(std::string_view csv_text);
 
 }  // namespace ascent

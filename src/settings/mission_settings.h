@@ -8,10 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/constant_aerodynamics.h"
-#include "physics/exponential_atmosphere.h"
-#include "physics/table_aerodynamics.h"
-#include "physics/table_atmosphere.h"
+#include "settings/model_settings.h"
 #include "settings/vehicle_settings.h"
 
 namespace ascent {
@@ -47,11 +44,11 @@ struct EnvironmentSettings {
   AerodynamicsModel aerodynamics = AerodynamicsModel::rally6;
   // The parameters of the model chosen (the others stay empty). Tables are shared, not copied:
   // a plan copies the environment for every trial flight.
-  ExponentialAtmosphere exponential_atmosphere;              // AtmosphereModel::exponential
-  std::shared_ptr<const TableAtmosphere> atmosphere_table;   // AtmosphereModel::table
-  std::string atmosphere_table_file;                         // its file, as the loader found it
-  ConstantAerodynamics constant_aerodynamics;                // AerodynamicsModel::constant
-  std::shared_ptr<const TableAerodynamics> aerodynamics_table;  // AerodynamicsModel::table
+  ExponentialAtmosphereSettings exponential_atmosphere;             // AtmosphereModel::exponential
+  std::shared_ptr<const AtmosphereTableSettings> atmosphere_table;  // AtmosphereModel::table
+  std::string atmosphere_table_file;                                // its file, as the loader found it
+  ConstantAerodynamicsSettings constant_aerodynamics;               // AerodynamicsModel::constant
+  std::shared_ptr<const AerodynamicsTableSettings> aerodynamics_table;  // AerodynamicsModel::table
   std::string aerodynamics_table_file;
 };
 

@@ -22,6 +22,7 @@
 // last digits of a mesh.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 

@@ -114,12 +114,12 @@ TEST_F(TableFiles, TablesAreReadRelativeToTheMissionFile) {
   const MissionSettings m = load_mission_file(mission);
   ASSERT_EQ(m.environment.atmosphere, AtmosphereModel::table);
   ASSERT_TRUE(m.environment.atmosphere_table);
-  EXPECT_EQ(m.environment.atmosphere_table->rows().size(), 2u);
-  EXPECT_EQ(m.environment.atmosphere_table->top_altitude_m(), 10000.0);
+  EXPECT_EQ(m.environment.atmosphere_table->rows.size(), 2u);
+  EXPECT_EQ(m.environment.atmosphere_table->rows.back().altitude_m, 10000.0);
   EXPECT_TRUE(std::filesystem::path(m.environment.atmosphere_table_file).is_absolute());
   EXPECT_TRUE(std::filesystem::equivalent(m.environment.atmosphere_table_file, dir_ / "tables/atmo.csv"));
   ASSERT_EQ(m.environment.aerodynamics, AerodynamicsModel::table);
-  EXPECT_EQ(m.environment.aerodynamics_table->rows().size(), 2u);
+  EXPECT_EQ(m.environment.aerodynamics_table->rows.size(), 2u);
 
   // The resolved mission names the table by its absolute path, so it loads from anywhere.
   JsonWriter w;

@@ -21,10 +21,10 @@
 
 namespace {
 
-using ascent::ExponentialAtmosphere;
+using ascent::ExponentialAtmosphereSettings;
 using ascent::exponential_profile;
 
-const ExponentialAtmosphere kModel{1.225, 7500.0};
+const ExponentialAtmosphereSettings kModel{1.225, 7500.0};
 constexpr double kSeaLevel = 101325.0;
 
 TEST(ExponentialAtmosphereTest, SeaLevelIsTheParameters) {
@@ -80,18 +80,18 @@ TEST(ExponentialAtmosphereTest, SampleMatchesProfile) {
 TEST(ExponentialAtmosphereTest, ValidationNamesTheField) {
   EXPECT_NO_THROW(ascent::validate(kModel));
   try {
-    ascent::validate(ExponentialAtmosphere{0.0, 7500.0});
+    ascent::validate(ExponentialAtmosphereSettings{0.0, 7500.0});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("density"), std::string::npos);
   }
   try {
-    ascent::validate(ExponentialAtmosphere{1.2, -1.0});
+    ascent::validate(ExponentialAtmosphereSettings{1.2, -1.0});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("scale_height"), std::string::npos);
   }
-  EXPECT_THROW(ascent::validate(ExponentialAtmosphere{1.2, std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(ascent::validate(ExponentialAtmosphereSettings{1.2, std::nan("")}), std::invalid_argument);
   EXPECT_THROW(ascent::validate(kModel, 0.0), std::invalid_argument);
 }
 

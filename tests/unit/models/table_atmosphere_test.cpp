@@ -1,4 +1,4 @@
-// Tabulated atmosphere (parse_atmosphere_table, TableAtmosphere).
+// Tabulated atmosphere (parse_atmosphere_table, make_atmosphere_table, table_atmosphere_profile).
 //
 // Where the reference values come from: tables written here by hand. The interpolation rule is
 // the documented one (log p and log rho linear in altitude), so:
@@ -21,8 +21,10 @@
 
 namespace {
 
+using ascent::AtmosphereTableSettings;
+using ascent::make_atmosphere_table;
 using ascent::parse_atmosphere_table;
-using ascent::TableAtmosphere;
+using ascent::table_atmosphere_profile;
 using ascent::TableParseError;
 
 std::string exponential_csv() {
@@ -36,12 +38,12 @@ std::string exponential_csv() {
 }
 
 TEST(TableAtmosphereTest, ExactForAnExponentialLayer) {
-  const TableAtmosphere table = parse_atmosphere_table(exponential_csv());
-  EXPECT_EQ(table.rows().size(), 11u);
-  EXPECT_EQ(table.bottom_altitude_m(), 0.0);
-  EXPECT_EQ(table.top_altitude_m(), 100000.0);
+  const AtmosphereTableSettings table = parse_atmosphere_table(exponential_csv());
+  EXPECT_EQ(table.rows.size(), 11u);
+  EXPECT_EQ(table.rows.front().altitude_m, 0.0);
+  EXPECT_EQ(table.rows.back().altitude_m, 100000.0);
   for (double h : {0.0, 1.0, 3333.3, 9999.0, 10000.0, 15000.0, 47123.0, 99999.0, 100000.0}) {
-    const auto p = table.profile(h);
+    const auto p = table_atmosphere_profile(table, h);
     SCOPED_TRACE(h);
     EXPECT_NEAR(p.pressure_pa / (101325.0 * std::exp(-h / 7000.0)), 1.0, 1e-13);
     EXPECT_NEAR(p.density_kg_m3 / (1.225 * std::exp(-h / 7000.0)), 1.0, 1e-13);
@@ -50,61 +52,61 @@ TEST(TableAtmosphereTest, ExactForAnExponentialLayer) {
 }
 
 TEST(TableAtmosphereTest, GeometricMeanHalfwayAndRowsExactly) {
-  const TableAtmosphere table = parse_atmosphere_table(
+  const AtmosphereTableSettings table = parse_atmosphere_table(
       "altitude_km,pressure_pa,density_kg_m3\n"
       "0,1000,1\n"
       "2,250,0.5\n"
       "3,100,0.2\n");
-  const auto mid = table.profile(1000.0);
+  const auto mid = table_atmosphere_profile(table, 1000.0);
   EXPECT_NEAR(mid.pressure_pa, 500.0, 1e-15 * 500.0);
   EXPECT_NEAR(mid.density_kg_m3, 0.70710678118654752, 1e-15);
   EXPECT_NEAR(mid.speed_of_sound_m_s, std::sqrt(1.4 * 500.0 / 0.70710678118654752), 1e-12);
   EXPECT_NEAR(mid.temperature_k, 500.0 / (0.70710678118654752 * ascent::kAirGasConstant), 1e-12);
   // Rows come back bit for bit, including the last one.
-  EXPECT_EQ(table.profile(2000.0).pressure_pa, 250.0);
-  EXPECT_EQ(table.profile(2000.0).density_kg_m3, 0.5);
-  EXPECT_EQ(table.profile(3000.0).pressure_pa, 100.0);
-  EXPECT_EQ(table.profile(3000.0).density_kg_m3, 0.2);
+  EXPECT_EQ(table_atmosphere_profile(table, 2000.0).pressure_pa, 250.0);
+  EXPECT_EQ(table_atmosphere_profile(table, 2000.0).density_kg_m3, 0.5);
+  EXPECT_EQ(table_atmosphere_profile(table, 3000.0).pressure_pa, 100.0);
+  EXPECT_EQ(table_atmosphere_profile(table, 3000.0).density_kg_m3, 0.2);
   // A quarter of the way: p = 1000 * 0.25^0.25.
-  EXPECT_NEAR(table.profile(500.0).pressure_pa, 1000.0 * std::pow(0.25, 0.25), 1e-12);
+  EXPECT_NEAR(table_atmosphere_profile(table, 500.0).pressure_pa, 1000.0 * std::pow(0.25, 0.25), 1e-12);
 }
 
 TEST(TableAtmosphereTest, ClampedBelowVacuumAbove) {
-  const TableAtmosphere table = parse_atmosphere_table(
+  const AtmosphereTableSettings table = parse_atmosphere_table(
       "altitude_km,pressure_pa,density_kg_m3\n"
       "1,900,1.1\n"
       "5,500,0.7\n");
   for (double h : {-5000.0, 0.0, 999.999}) {
-    const auto p = table.profile(h);
+    const auto p = table_atmosphere_profile(table, h);
     EXPECT_EQ(p.pressure_pa, 900.0) << h;
     EXPECT_EQ(p.density_kg_m3, 1.1) << h;
     EXPECT_NEAR(p.speed_of_sound_m_s, std::sqrt(1.4 * 900.0 / 1.1), 1e-12) << h;
   }
-  const auto top = table.profile(5000.0);
+  const auto top = table_atmosphere_profile(table, 5000.0);
   EXPECT_EQ(top.pressure_pa, 500.0);
-  const auto above = table.profile(std::nextafter(5000.0, 1e9));
+  const auto above = table_atmosphere_profile(table, std::nextafter(5000.0, 1e9));
   EXPECT_EQ(above.pressure_pa, 0.0);
   EXPECT_EQ(above.density_kg_m3, 0.0);
   EXPECT_TRUE(std::isnan(above.speed_of_sound_m_s));
   EXPECT_TRUE(std::isnan(above.temperature_k));
-  const ascent::AtmosphereSample s = table.sample(1e6);
+  const ascent::AtmosphereSample s = ascent::table_atmosphere(table, 1e6);
   EXPECT_EQ(s.density_kg_m3, 0.0);
   EXPECT_TRUE(std::isnan(s.speed_of_sound_m_s));
 }
 
 TEST(TableAtmosphereTest, FormatLeniencies) {
   // BOM, CRLF, comments, blank lines, spaces, quoted header names, columns in another order.
-  const TableAtmosphere table = parse_atmosphere_table(
+  const AtmosphereTableSettings table = parse_atmosphere_table(
       "\xEF\xBB\xBF# a comment\r\n"
       "\r\n"
       " \"density_kg_m3\" , altitude_km ,pressure_pa\r\n"
       "1.0, 0, 1000\r\n"
       "  # another\r\n"
       "5e-1 , +2.0 , 2.5e2\r\n");
-  ASSERT_EQ(table.rows().size(), 2u);
-  EXPECT_EQ(table.rows()[1].altitude_m, 2000.0);
-  EXPECT_EQ(table.rows()[1].pressure_pa, 250.0);
-  EXPECT_EQ(table.rows()[1].density_kg_m3, 0.5);
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(table.rows[1].altitude_m, 2000.0);
+  EXPECT_EQ(table.rows[1].pressure_pa, 250.0);
+  EXPECT_EQ(table.rows[1].density_kg_m3, 0.5);
 }
 
 void expect_parse_error(const std::string& csv, int line, const std::string& phrase) {
@@ -145,12 +147,12 @@ TEST(TableAtmosphereParseTest, ErrorsCarryTheLine) {
   expect_parse_error(header + "5,101325,1.225\n4,9e4,1\n", 3, "previous row, line 2");
 }
 
-TEST(TableAtmosphereParseTest, ConstructorValidatesToo) {
+TEST(TableAtmosphereParseTest, MakeValidatesToo) {
   using Row = ascent::AtmosphereTableRow;
-  EXPECT_THROW(TableAtmosphere({Row{0, 1, 1}}), std::invalid_argument);
-  EXPECT_THROW(TableAtmosphere({Row{0, 1, 1}, Row{0, 1, 1}}), std::invalid_argument);
-  EXPECT_THROW(TableAtmosphere({Row{0, 1, 1}, Row{1, 0, 1}}), std::invalid_argument);
-  EXPECT_NO_THROW(TableAtmosphere({Row{0, 1, 1}, Row{1, 0.5, 0.5}}));
+  EXPECT_THROW(make_atmosphere_table({Row{0, 1, 1}}), std::invalid_argument);
+  EXPECT_THROW(make_atmosphere_table({Row{0, 1, 1}, Row{0, 1, 1}}), std::invalid_argument);
+  EXPECT_THROW(make_atmosphere_table({Row{0, 1, 1}, Row{1, 0, 1}}), std::invalid_argument);
+  EXPECT_NO_THROW(make_atmosphere_table({Row{0, 1, 1}, Row{1, 0.5, 0.5}}));
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 // line per flight. Reference values are hand-picked, exactly representable numbers.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "output/iteration_log.h"
 #include "output/summary_json.h"
 #include "output/text_report.h"

@@ -12,6 +12,7 @@
 // algebra on the inputs); masses summed in another order than by hand differ by ~1e-16.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "vehicle/derive_stages.h"
