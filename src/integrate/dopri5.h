@@ -48,7 +48,7 @@
 // one step is missed; events that need that must keep max_step small against their time scale.
 //
 // X needs a default constructor, copies, x + y and double * x (operator/ is not used), and a
-// specialisation of StateComponents<X> (given here for State and double).
+// specialisation of StateComponents<X> (integrate/state_components.h).
 #pragma once
 
 #include <algorithm>
@@ -62,35 +62,11 @@
 #include <vector>
 
 #include "integrate/event_location.h"
-#include "physics/state.h"
+#include "integrate/state_components.h"
 
 namespace ascent {
 
 // ---- the component view the error norm needs --------------------------------------------------
-
-// Specialise for a state type: `static constexpr std::size_t size` and
-// `static double get(const X&, std::size_t i)` for i < size.
-template <class X>
-struct StateComponents;
-
-template <>
-struct StateComponents<State> {
-  static constexpr std::size_t size = 4;
-  static double get(const State& s, std::size_t i) {
-    switch (i) {
-      case 0: return s.speed_m_s;
-      case 1: return s.flight_path_angle_rad;
-      case 2: return s.altitude_m;
-      default: return s.range_m;
-    }
-  }
-};
-
-template <>
-struct StateComponents<double> {
-  static constexpr std::size_t size = 1;
-  static double get(double x, std::size_t) { return x; }
-};
 
 // Hairer's mixed-tolerance RMS norm: sqrt(mean_i (e_i / (atol + rtol max(|a_i|, |b_i|)))^2).
 // NaN if any component of e is not finite.

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+
+#include "integrate/state_components.h"
 
 namespace ascent {
 
@@ -34,5 +37,19 @@ inline bool is_finite(const State& s) {
 
 // Launch: t = 0, v = 0, psi = pi/2, altitude and range 0.
 inline State launch_state() { return {0.0, M_PI / 2.0, 0.0, 0.0}; }
+
+// dopri5's view of the state (integrate/state_components.h): every component, each in its SI unit.
+template <>
+struct StateComponents<State> {
+  static constexpr std::size_t size = 4;
+  static double get(const State& s, std::size_t i) {
+    switch (i) {
+      case 0: return s.speed_m_s;
+      case 1: return s.flight_path_angle_rad;
+      case 2: return s.altitude_m;
+      default: return s.range_m;
+    }
+  }
+};
 
 }  // namespace ascent
