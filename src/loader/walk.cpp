@@ -11,6 +11,7 @@
 #include <yaml-cpp/node/impl.h>
 #include <yaml-cpp/node/iterator.h>
 
+#include "base/input_error.h"
 #include "loader/field_table.h"
 #include "loader/number_paths.h"
 #include "loader/suggest.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "analysis/angle_of_attack_watch.h"
-#include "analysis/injection.h"
+#include "solve/launch_site_injections.h"
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
 #include "physics/forces.h"

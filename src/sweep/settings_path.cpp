@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "loader/field_table.h"
-#include "loader/load_mission.h"
 #include "loader/suggest.h"
 #include "loader/yaml_scalar.h"
 #include "vehicle/derive_stages.h"
