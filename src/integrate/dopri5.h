@@ -21,20 +21,13 @@
 // Events (state-dependent discontinuities). After every trial step the event functions are
 // evaluated at its end; a sign change (in the event's direction) means the step straddles a
 // crossing, so its stages saw both sides of a discontinuous right-hand side and it cannot be
-// used. Then:
-//  1. the crossing is estimated on that trial's dense output (bracket_sign_change, to
-//     event_time_tolerance relative);
-//  2. the step is redone from the same start, ending a small margin (event_margin = 1 % of the
-//     step) SHORT of the estimate, so that all seven stages are on the starting side; the
-//     candidate is checked: its error (as usual), and every stage state's event values. If a
-//     stage is already across, the estimate is refined from the candidate and 2. repeats;
-//  3. the crossing is then located to event_time_tolerance on the candidate's own (clean) dense
-//     output, extrapolated over the margin (theta up to ~1.04, where the 4th-order interpolant is
-//     as accurate as inside), and the step is ENDED EXACTLY THERE: the accepted step is
-//     [t0, t_event] with x(t_event) from that interpolant, on the far side of the crossing
-//     (the `after` end of the bracket, within the tolerance of the root);
-//  4. the next step restarts from (t_event, x_event) with a fresh f evaluation (no FSAL), so its
-//     stages all lie on the far side.
+// used. The step is then landed on the crossing (integrate/event_landing.h): redone from the same
+// start to event_margin (1 %) short of the estimate until all seven stages are on the starting
+// side and its error is accepted (else it is rejected as usual), and ended at the crossing
+// located to event_time_tolerance on that clean step's dense output, extrapolated over the margin
+// (theta up to ~1.04, where the 4th-order interpolant is as accurate as inside): the accepted
+// step is [t0, t_event] with x(t_event) from that interpolant, just on the far side. The next
+// step restarts there with a fresh f evaluation (no FSAL), so its stages all lie on the far side.
 // So no accepted step straddles a crossing, no right-hand-side value from the far side enters a
 // step on the near side and vice versa, and the method keeps its order across discontinuities
 // (the dense-output value costs one local error of the size the error estimate controls, once per
@@ -56,12 +49,13 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
-#include "integrate/event_location.h"
+#include "integrate/event_landing.h"
 #include "physics/state.h"
 
 namespace ascent {
@@ -281,33 +275,10 @@ class Dopri5 {
     const X& x1() const { return y[6]; }
   };
 
-  struct Crossing {
-    bool found = false;
-    std::size_t index = 0;
-    double before = 0.0, after = 0.0;
-  };
-
   template <class X, class System>
   X rhs(const System& f, double t, const X& x) {
     ++stats_.rhs_evaluations;
     return f(t, x);
-  }
-
-  template <class X>
-  double event_value(const Event<X>& e, double t, const X& x) {
-    ++stats_.event_evaluations;
-    return e.function(t, x);
-  }
-
-  template <class X>
-  void event_values(const std::vector<Event<X>>& events, double t, const X& x, std::vector<double>& out) {
-    out.resize(events.size());
-    for (std::size_t i = 0; i < events.size(); ++i) out[i] = event_value(events[i], t, x);
-  }
-
-  double time_tolerance(double ta, double tb) const {
-    const double scale = std::max({std::fabs(ta), std::fabs(tb), std::fabs(tb - ta)});
-    return std::max(settings_.event_time_tolerance * scale, 4.0 * std::numeric_limits<double>::epsilon() * scale);
   }
 
   double min_step(double t, double t_end) const {
@@ -317,13 +288,6 @@ class Dopri5 {
   // One Dormand-Prince step from (t0, x0) with k1 = f(t0, x0) to t1 (h = t1 - t0).
   template <class X, class System>
   Trial<X> attempt(const System& f, double t0, const X& x0, const X& k1, double t1);
-
-  // The earliest triggering crossing on [ta, tb] of `dense`, values g_a at ta and g_b at tb,
-  // signs taken from g_ref (the step's start).
-  template <class X>
-  Crossing earliest_crossing(const std::vector<Event<X>>& events, const std::vector<double>& g_ref, double ta,
-                             const std::vector<double>& g_a, double tb, const std::vector<double>& g_b,
-                             const Dopri5DenseOutput<X>& dense);
 
   double accepted_step_factor(double err, double err_prev) const {
     const double expo = 0.2 - 0.75 * settings_.pi_beta;
@@ -405,27 +369,6 @@ Dopri5::Trial<X> Dopri5::attempt(const System& f, double t0, const X& x0, const 
   return s;
 }
 
-template <class X>
-Dopri5::Crossing Dopri5::earliest_crossing(const std::vector<Event<X>>& events, const std::vector<double>& g_ref,
-                                           double ta, const std::vector<double>& g_a, double tb,
-                                           const std::vector<double>& g_b, const Dopri5DenseOutput<X>& dense) {
-  Crossing best;
-  const double tol = time_tolerance(ta, tb);
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    const int s0 = event_sign(g_ref[i]);
-    if (!event_triggers(events[i].direction, s0, g_b[i])) continue;
-    const auto g = [&](double t) { return event_value(events[i], t, dense(t)); };
-    const SignChangeBracket br = bracket_sign_change(g, s0, ta, g_a[i], tb, g_b[i], tol);
-    if (!best.found || br.after < best.after) {
-      best.found = true;
-      best.index = i;
-      best.before = br.before;
-      best.after = br.after;
-    }
-  }
-  return best;
-}
-
 template <class X, class System>
 double Dopri5::starting_step(const System& f, double t0, const X& x0, const X& k1, double t_end) {
   // Hairer, Norsett & Wanner, II.4: h0 = 0.01 |x0| / |f0|, one explicit Euler step, then
@@ -462,15 +405,16 @@ Dopri5Result<X> Dopri5::integrate(const System& f, double t0, const X& x0, doubl
   double t = t0;
   X x = x0;
   X k1 = rhs(f, t, x);
-  std::vector<double> g, g1, g_end, g_far;  // g: the event values at (t, x)
-  event_values(events, t, x, g);
+  const CountedEvents<X> event_fns{events, stats_.event_evaluations};
+  std::vector<double> g, g1;  // g: the event values at (t, x), g1 at a trial's end
+  LandingScratch scratch;
+  event_fns.values(t, x, g);
 
   double h = settings_.initial_step > 0.0 ? settings_.initial_step : starting_step(f, t, x, k1, t_end);
   double err_prev = 1e-4;
   bool after_rejection = false;
   bool last_failure_non_finite = false;
   std::size_t trials = 0;
-  const double margin = settings_.event_margin;
   std::vector<EventHit> hits;  // the events the step being committed ends on
 
   // Records an accepted step ending at (t_new, x_new), tells the observer, and sets the next step
@@ -486,9 +430,7 @@ Dopri5Result<X> Dopri5::integrate(const System& f, double t0, const X& x0, doubl
     t = t_new;
     x = x_new;
     k1 = fsal ? *fsal : rhs(f, t, x);  // after an event: a fresh derivative on the far side
-    // An event at exactly 0 (or NaN) keeps its previous side until it has a sign again.
-    for (std::size_t i = 0; i < g.size(); ++i)
-      if (event_sign(g_new[i]) != 0) g[i] = g_new[i];
+    take_sides(g, g_new);
     for (const EventHit& hit : hits) result.events.push_back(hit);
     if (adaptive && err_used >= 0.0) {  // err_used < 0: keep the step size (the event sliver)
       double h_new = h_used * accepted_step_factor(err_used, err_prev);
@@ -514,13 +456,6 @@ Dopri5Result<X> Dopri5::integrate(const System& f, double t0, const X& x0, doubl
     result.next_step = h;
     return result;
   };
-  // The events that (t_new, x_new) is across, relative to the sides at the step's start.
-  auto collect_hits = [&](double t_new, const std::vector<double>& g_new) {
-    for (std::size_t i = 0; i < events.size(); ++i)
-      if (event_triggers(events[i].direction, event_sign(g[i]), g_new[i]))
-        hits.push_back({i, t_new, events[i].action == EventAction::stop});
-    stats_.events_located += hits.size();
-  };
 
   while (true) {
     if (trials >= settings_.max_steps) return finish(Dopri5Status::too_many_steps);
@@ -541,13 +476,13 @@ Dopri5Result<X> Dopri5::integrate(const System& f, double t0, const X& x0, doubl
       continue;
     }
 
-    Crossing crossing;
+    bool straddles = false;
     if (!events.empty()) {
-      event_values(events, t1, trial.x1(), g1);
-      crossing = earliest_crossing(events, g, t, g, t1, g1, trial.dense);
+      event_fns.values(t1, trial.x1(), g1);
+      straddles = any_crossing(events, g, g1);
     }
 
-    if (!crossing.found) {
+    if (!straddles) {
       if (adaptive && !(trial.err <= 1.0)) {
         reject(trial.h * rejected_step_factor(trial.err), false);
         continue;
@@ -557,74 +492,41 @@ Dopri5Result<X> Dopri5::integrate(const System& f, double t0, const X& x0, doubl
       continue;
     }
 
-    // ---- the trial straddles a crossing: land on it (see the header comment) ----
+    // ---- the trial straddles a crossing: land on it (integrate/event_landing.h) ----
     ++stats_.straddling_trials;
-    const double t_limit = t1;    // the crossing lies before the trial's end
-    double t_root = crossing.after;  // the current estimate of the crossing, on the far side
-    Trial<X> source = trial;      // the step whose interpolant gave the estimate
-    bool settled = false;
-    for (int iteration = 0; iteration < 12 && !settled; ++iteration) {
-      const double gap = t_root - t;
-      if (gap <= time_tolerance(t, t_root) || gap * (1.0 - margin) < min_step(t, t_end)) {
-        // The crossing is at the start to within the tolerance: step over the sliver on the
-        // estimate's interpolant (its error over a sliver s is O(s^2)); the step size carries on.
-        const X x_new = source.dense(t_root);
-        event_values(events, t_root, x_new, g_end);
-        collect_hits(t_root, g_end);
-        commit(source.dense, t_root, x_new, nullptr, g_end, h, -1.0);
-        settled = true;
-        break;
-      }
-      Trial<X> cand = attempt(f, t, x, k1, t + gap * (1.0 - margin));
+    Trial<X> cand;  // the last redone step
+    const auto redo = [&](double t_c) -> std::optional<RedoneStep<X, Dopri5DenseOutput<X>>> {
+      cand = attempt(f, t, x, k1, t_c);
       ++trials;
       ++stats_.landing_attempts;
-      if (!cand.finite) {
-        if (!adaptive) return finish(Dopri5Status::non_finite_state);
-        reject(cand.h * settings_.min_factor, true);
-        settled = true;
+      if (!cand.finite || (adaptive && !(cand.err <= 1.0))) return std::nullopt;
+      // Stages 2..6 (y[6] is the end, which the landing checks itself).
+      return RedoneStep<X, Dopri5DenseOutput<X>>{cand.t1, cand.x1(), cand.dense, cand.ts.data() + 1,
+                                                 cand.y.data() + 1, 5};
+    };
+    const LandingRules rules{settings_.event_time_tolerance, settings_.event_margin, min_step(t, t_end), false};
+    const auto landing = land_on_crossing(event_fns, g, t, t1, g1, trial.dense, rules, redo, scratch);
+    switch (landing.end) {
+      case LandingEnd::on_estimate:  // a sliver: the step size carries on
+      case LandingEnd::on_crossing: {
+        append_hits(events, g, landing.t, *landing.values, hits);
+        stats_.events_located += hits.size();
+        const bool sliver = landing.end == LandingEnd::on_estimate;
+        commit(landing.interpolant, landing.t, landing.x, nullptr, *landing.values, sliver ? h : cand.h,
+               sliver ? -1.0 : cand.err);
         break;
       }
-      if (adaptive && !(cand.err <= 1.0)) {
-        reject(cand.h * rejected_step_factor(cand.err), false);
-        settled = true;
+      case LandingEnd::before_crossing:  // the estimate was early: the clean candidate is an ordinary step
+        commit(cand.dense, cand.t1, cand.x1(), &cand.k[6], *landing.values, cand.h, cand.err);
         break;
-      }
-      // Is every stage on the starting side?
-      std::size_t dirty_stage = 0;  // 0: clean
-      for (std::size_t st = 1; st < 7 && dirty_stage == 0; ++st)
-        for (std::size_t i = 0; i < events.size(); ++i) {
-          const int s0 = event_sign(g[i]);
-          if (s0 != 0 && event_triggers(events[i].direction, s0, event_value(events[i], cand.ts[st], cand.y[st]))) {
-            dirty_stage = st;
-            break;
-          }
-        }
-      event_values(events, cand.t1, cand.x1(), g1);
-      if (dirty_stage != 0) {
-        const Crossing c = earliest_crossing(events, g, t, g, cand.t1, g1, cand.dense);
-        t_root = c.found ? c.after : cand.ts[dirty_stage];  // only a stage crossed: aim before it
-        source = cand;
-        continue;
-      }
-      // Clean: locate the crossing just past the candidate's end on its own interpolant.
-      const double t_far = std::min(t_limit, cand.t1 + 4.0 * (t_root - cand.t1));
-      Crossing c;
-      if (t_far > cand.t1) {
-        event_values(events, t_far, cand.dense(t_far), g_far);
-        c = earliest_crossing(events, g, cand.t1, g1, t_far, g_far, cand.dense);
-      }
-      if (!c.found) {  // the estimate was early: the clean candidate is an ordinary step
-        commit(cand.dense, cand.t1, cand.x1(), &cand.k[6], g1, cand.h, cand.err);
-        settled = true;
+      case LandingEnd::unusable:
+        if (!cand.finite && !adaptive) return finish(Dopri5Status::non_finite_state);
+        reject(cand.h * (cand.finite ? rejected_step_factor(cand.err) : settings_.min_factor), !cand.finite);
         break;
-      }
-      const X x_event = cand.dense(c.after);
-      event_values(events, c.after, x_event, g_end);
-      collect_hits(c.after, g_end);
-      commit(cand.dense, c.after, x_event, nullptr, g_end, cand.h, cand.err);
-      settled = true;
+      case LandingEnd::out_of_candidates:  // no clean landing: retry shorter
+        reject(0.5 * (landing.t - t), false);
+        break;
     }
-    if (!settled) reject(0.5 * (t_root - t), false);  // no clean landing in 12 tries: retry shorter
 
     for (const EventHit& hit : hits)
       if (hit.stop && hit.time == t) return finish(Dopri5Status::stopped_at_event);

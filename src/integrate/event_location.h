@@ -1,7 +1,8 @@
-// Events for the adaptive integrator (integrate/dopri5.h): scalar functions g(t, x) whose sign
-// change marks a discontinuity of the right-hand side (an atmosphere layer edge: altitude - 25 km;
-// an aerodynamic branch point: Mach - 1.5) or a point to stop at (impact: altitude, falling).
-// Also the root bracketing the integrator locates them with.
+// Events for the integrators that end steps on them (integrate/event_landing.h): scalar
+// functions g(t, x) whose sign change marks a discontinuity of the right-hand side (an atmosphere
+// layer edge: altitude - 25 km; an aerodynamic branch point: Mach - 1.5) or a point to stop at
+// (impact: altitude, falling). Also the sign rules of a crossing and the root bracketing that
+// locates them.
 #pragma once
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace ascent {
 
@@ -54,6 +56,35 @@ inline bool event_triggers(EventDirection direction, int reference_sign, double 
     case EventDirection::falling: return reference_sign > 0;
   }
   return false;
+}
+
+// Whether any event is across at g, relative to `sides` (the values at the step's start).
+template <class X>
+bool any_crossing(const std::vector<Event<X>>& events, const std::vector<double>& sides, const std::vector<double>& g) {
+  for (std::size_t i = 0; i < events.size(); ++i)
+    if (event_triggers(events[i].direction, event_sign(sides[i]), g[i])) return true;
+  return false;
+}
+
+// Appends the events that a step ending at (t, g) is across to `hits`; true if one of them stops.
+template <class X>
+bool append_hits(const std::vector<Event<X>>& events, const std::vector<double>& sides, double t,
+                 const std::vector<double>& g, std::vector<EventHit>& hits) {
+  bool stop = false;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (!event_triggers(events[i].direction, event_sign(sides[i]), g[i])) continue;
+    const bool stops = events[i].action == EventAction::stop;
+    hits.push_back({i, t, stops});
+    stop = stop || stops;
+  }
+  return stop;
+}
+
+// The sides after a step that ends at g. An event at exactly 0 (or NaN) keeps its previous side
+// until it has a sign again.
+inline void take_sides(std::vector<double>& sides, const std::vector<double>& g) {
+  for (std::size_t i = 0; i < sides.size(); ++i)
+    if (event_sign(g[i]) != 0) sides[i] = g[i];
 }
 
 // A bracket of a sign change: g is on the starting side (reference_sign * g >= 0, or NaN) at

@@ -10,19 +10,15 @@
 // exactly at the root of g(t, x(t)) by root-finding on the step's own result is not enough
 // either: the last stage (k4, weight 1/6) and the next step's first one both sit on the boundary,
 // each on a side decided by the sign of its own local error, and whichever lands on the wrong
-// side costs O(h * jump) again. So, as integrate/dopri5.h does for the adaptive method:
-//  1. a trial step [t, t1] whose end is across an event (a sign change of g in its direction) is
-//     discarded; the crossing is estimated on the cubic Hermite interpolant of the trial
-//     (x, f at both ends: one extra RHS evaluation);
-//  2. the step is redone from t to a small margin (1 % of the gap) SHORT of the estimate, and its
-//     stage states x + k1/2, x + k2/2, x + k3 and its end are checked: if one is already across,
-//     the estimate is refined from this candidate's own interpolant and 2. repeats;
-//  3. the clean candidate's interpolant (built from near-side values only) is extrapolated over
-//     the margin (theta up to ~1.04, where the cubic is as accurate as inside), the crossing is
-//     located on it to the event time tolerance, and the step ENDS THERE, at the `after` end of
-//     the bracket (provably past the root), with x from the interpolant;
-//  4. the next step restarts from (t_event, x_event) with a fresh f (on the far side) and goes on
-//     to the same mesh target.
+// side costs O(h * jump) again. So, as integrate/dopri5.h does for the adaptive method, a trial
+// step whose end is across an event is landed on the crossing (integrate/event_landing.h): redone
+// from t to 1 % short of the estimate until its stage states x + k1/2, x + k2/2, x + k3 and its
+// end are all on the starting side, and ended at the crossing located on that clean step's cubic
+// Hermite interpolant (x, f at both ends: one extra RHS evaluation per step), extrapolated over
+// the margin (theta up to ~1.04, where the cubic is as accurate as inside). The next step restarts
+// there with a fresh f (on the far side) and goes on to the same mesh target. A fixed mesh cannot
+// reject a step: when no candidate comes clean the crossing is taken on the last estimate's
+// interpolant.
 // The interpolant's error is O(h^4) (h^4/384 max|x''''| for exact nodes), paid once per event, so
 // the mesh keeps fourth order across discontinuities. A function that crosses and re-crosses zero
 // within one step is missed, as in Dopri5.
@@ -35,10 +31,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
+#include <optional>
 #include <vector>
 
-#include "integrate/event_location.h"
+#include "integrate/event_landing.h"
 
 namespace ascent {
 
@@ -47,6 +43,7 @@ namespace ascent {
 template <class X>
 class HermiteCubic {
  public:
+  HermiteCubic() = default;
   HermiteCubic(double t0, const X& x0, const X& f0, double t1, const X& x1, const X& f1)
       : t0_(t0), h_(t1 - t0), x0_(x0), f0_(f0), x1_(x1), f1_(f1) {}
   X operator()(double t) const {
@@ -57,8 +54,8 @@ class HermiteCubic {
   }
 
  private:
-  double t0_, h_;
-  X x0_, f0_, x1_, f1_;
+  double t0_ = 0.0, h_ = 1.0;
+  X x0_{}, f0_{}, x1_{}, f1_{};
 };
 
 struct Rk4EventStats {
@@ -109,30 +106,10 @@ class Rk4EventStepper {
     double stage_times[3]{};
   };
 
-  struct Crossing {
-    bool found = false;
-    std::size_t index = 0;
-    double after = 0.0;
-  };
-
   template <class X, class System>
   X rhs(const System& f, double t, const X& x) {
     ++stats_.rhs_evaluations;
     return f(t, x);
-  }
-
-  template <class X>
-  void event_values(const std::vector<Event<X>>& events, double t, const X& x, std::vector<double>& out) {
-    out.resize(events.size());
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      ++stats_.event_evaluations;
-      out[i] = events[i].function(t, x);
-    }
-  }
-
-  double time_tolerance(double ta, double tb) const {
-    const double scale = std::max({std::fabs(ta), std::fabs(tb), std::fabs(tb - ta)});
-    return std::max(event_time_tolerance_ * scale, 4.0 * std::numeric_limits<double>::epsilon() * scale);
   }
 
   // rk4_step's arithmetic (Eq. 22, 23), keeping the stage states; f0 = f(t0, x0).
@@ -155,27 +132,6 @@ class Rk4EventStepper {
     return s;
   }
 
-  // The earliest triggering crossing on [ta, tb] of the interpolant p, values g_a at ta and g_b
-  // at tb, sides taken from g_ref (the step's start).
-  template <class X, class Interpolant>
-  Crossing earliest_crossing(const std::vector<Event<X>>& events, const std::vector<double>& g_ref, double ta,
-                             const std::vector<double>& g_a, double tb, const std::vector<double>& g_b,
-                             const Interpolant& p) {
-    Crossing best;
-    const double tol = time_tolerance(ta, tb);
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      const int s0 = event_sign(g_ref[i]);
-      if (!event_triggers(events[i].direction, s0, g_b[i])) continue;
-      const auto g = [&](double t) {
-        ++stats_.event_evaluations;
-        return events[i].function(t, p(t));
-      };
-      const SignChangeBracket br = bracket_sign_change(g, s0, ta, g_a[i], tb, g_b[i], tol);
-      if (!best.found || br.after < best.after) best = {true, i, br.after};
-    }
-    return best;
-  }
-
   double event_time_tolerance_ = 1e-12;  // relative to max(|t|, step)
   double event_margin_ = 1e-2;           // the clean candidate ends this fraction of the gap short
   Rk4EventStats stats_;
@@ -188,8 +144,10 @@ Rk4EventResult<X> Rk4EventStepper::step(const System& f, double t0, const X& x0,
   double t = t0;
   X x = x0;
   X f0 = rhs(f, t, x);
-  std::vector<double> g, g1, g_end, g_far;
-  event_values(events, t, x, g);
+  const CountedEvents<X> event_fns{events, stats_.event_evaluations};
+  std::vector<double> g, g1;  // g: the event values at (t, x), g1 at a trial's end
+  LandingScratch scratch;
+  event_fns.values(t, x, g);
 
   auto finish = [&](Rk4EventStatus status) {
     result.status = status;
@@ -198,104 +156,57 @@ Rk4EventResult<X> Rk4EventStepper::step(const System& f, double t0, const X& x0,
     return result;
   };
   // Moves to an accepted point; f_new is f there if known (else evaluated fresh), g_new the
-  // event values there. An event at exactly 0 (or NaN) keeps its previous side.
+  // event values there.
   auto accept = [&](double t_new, const X& x_new, const X* f_new, const std::vector<double>& g_new) {
     ++stats_.accepted_steps;
     t = t_new;
     x = x_new;
     observe(t, x);
     if (t < t_target) f0 = f_new ? *f_new : rhs(f, t, x);
-    for (std::size_t i = 0; i < g.size(); ++i)
-      if (event_sign(g_new[i]) != 0) g[i] = g_new[i];
-  };
-  // The events (t_new, x_new) is across, relative to the sides at the piece's start.
-  auto collect_hits = [&](double t_new, const std::vector<double>& g_new) {
-    bool stop = false;
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      if (!event_triggers(events[i].direction, event_sign(g[i]), g_new[i])) continue;
-      const bool stops = events[i].action == EventAction::stop;
-      result.events.push_back({i, t_new, stops});
-      ++stats_.events_located;
-      stop = stop || stops;
-    }
-    return stop;
+    take_sides(g, g_new);
   };
 
   while (t < t_target) {
     const Trial<X> trial = attempt(f, t, x, f0, t_target);
     if (!is_finite(trial.x1)) return finish(Rk4EventStatus::non_finite_state);
-    Crossing crossing;
+    bool straddles = false;
     if (!events.empty()) {
-      event_values(events, t_target, trial.x1, g1);
-      for (std::size_t i = 0; i < events.size() && !crossing.found; ++i)
-        crossing.found = event_triggers(events[i].direction, event_sign(g[i]), g1[i]);
+      event_fns.values(t_target, trial.x1, g1);
+      straddles = any_crossing(events, g, g1);
     }
-    if (!crossing.found) {
+    if (!straddles) {
       accept(t_target, trial.x1, nullptr, events.empty() ? g : g1);
       break;
     }
 
-    // ---- the trial straddles a crossing: land on it (see the header comment) ----
+    // ---- the trial straddles a crossing: land on it (integrate/event_landing.h) ----
     ++stats_.straddling_trials;
     const X f1 = rhs(f, t_target, trial.x1);
     if (!is_finite(f1)) return finish(Rk4EventStatus::non_finite_state);
-    HermiteCubic<X> source(t, x, f0, t_target, trial.x1, f1);
-    double t_root = earliest_crossing(events, g, t, g, t_target, g1, source).after;
-    bool stop = false;
-    bool settled = false;
-    for (int iteration = 0; iteration < 50 && !settled; ++iteration) {
-      const double gap = t_root - t;
-      if (gap <= time_tolerance(t, t_root) || iteration == 49) {
-        // The crossing is at the start to within the tolerance (or no clean candidate was
-        // found): cross the sliver on the estimate's interpolant, whose error over a sliver s is
-        // O(s^2) of the estimate's.
-        const X x_new = source(t_root);
-        event_values(events, t_root, x_new, g_end);
-        stop = collect_hits(t_root, g_end);
-        accept(t_root, x_new, nullptr, g_end);
-        settled = true;
-        break;
-      }
-      const double t_c = t + gap * (1.0 - event_margin_);
-      const Trial<X> cand = attempt(f, t, x, f0, t_c);
+    Trial<X> cand;  // the last redone step, f at its end and its interpolant
+    X f_c{};
+    HermiteCubic<X> p;
+    const auto redo = [&](double t_c) -> std::optional<RedoneStep<X, HermiteCubic<X>>> {
+      cand = attempt(f, t, x, f0, t_c);
       ++stats_.landing_attempts;
-      if (!is_finite(cand.x1)) return finish(Rk4EventStatus::non_finite_state);
-      const X f_c = rhs(f, t_c, cand.x1);
-      if (!is_finite(f_c)) return finish(Rk4EventStatus::non_finite_state);
-      const HermiteCubic<X> p(t, x, f0, t_c, cand.x1, f_c);
-      event_values(events, t_c, cand.x1, g1);
-      // Is every stage, and the end, on the starting side?
-      double dirty_time = -1.0;
-      for (std::size_t i = 0; i < events.size() && dirty_time < 0.0; ++i) {
-        const int s0 = event_sign(g[i]);
-        if (s0 == 0) continue;
-        for (int st = 0; st < 3 && dirty_time < 0.0; ++st) {
-          ++stats_.event_evaluations;
-          if (event_triggers(events[i].direction, s0, events[i].function(cand.stage_times[st], cand.stage_states[st])))
-            dirty_time = cand.stage_times[st];
-        }
-        if (event_triggers(events[i].direction, s0, g1[i])) dirty_time = std::max(dirty_time, t_c);
-      }
-      if (dirty_time >= 0.0) {
-        const Crossing c = earliest_crossing(events, g, t, g, t_c, g1, p);
-        t_root = c.found ? c.after : dirty_time;  // only a stage crossed: aim before it
-        source = p;
-        continue;
-      }
-      // Clean: locate the crossing just past the candidate's end on its own interpolant.
-      const double t_far = std::min(t_target, t_c + 4.0 * (t_root - t_c));
-      event_values(events, t_far, p(t_far), g_far);
-      const Crossing c = earliest_crossing(events, g, t_c, g1, t_far, g_far, p);
-      if (!c.found) {  // the estimate was early: the clean candidate is an ordinary piece
-        accept(t_c, cand.x1, &f_c, g1);
-      } else {
-        const X x_event = p(c.after);
-        event_values(events, c.after, x_event, g_end);
-        stop = collect_hits(c.after, g_end);
-        accept(c.after, x_event, nullptr, g_end);
-      }
-      settled = true;
+      if (!is_finite(cand.x1)) return std::nullopt;
+      f_c = rhs(f, t_c, cand.x1);
+      if (!is_finite(f_c)) return std::nullopt;
+      p = HermiteCubic<X>(t, x, f0, t_c, cand.x1, f_c);
+      return RedoneStep<X, HermiteCubic<X>>{t_c, cand.x1, p, cand.stage_times, cand.stage_states, 3};
+    };
+    const LandingRules rules{event_time_tolerance_, event_margin_, 0.0, true};
+    const HermiteCubic<X> interpolant(t, x, f0, t_target, trial.x1, f1);
+    const auto landing = land_on_crossing(event_fns, g, t, t_target, g1, interpolant, rules, redo, scratch);
+    if (landing.end == LandingEnd::unusable) return finish(Rk4EventStatus::non_finite_state);
+    if (landing.end == LandingEnd::before_crossing) {  // the estimate was early: an ordinary piece
+      accept(landing.t, cand.x1, &f_c, *landing.values);
+      continue;
     }
+    const std::size_t located = result.events.size();
+    const bool stop = append_hits(events, g, landing.t, *landing.values, result.events);
+    stats_.events_located += result.events.size() - located;
+    accept(landing.t, landing.x, nullptr, *landing.values);
     if (stop) return finish(Rk4EventStatus::stopped_at_event);
   }
   return finish(Rk4EventStatus::reached_target);
