@@ -1,5 +1,5 @@
 // The report's RK4 step (integrate/rk4.h), one mesh step at a time, ending steps exactly on the
-// crossings of event functions (integrate/event_location.h): what `split_at_events` gives a fixed
+// crossings of event functions (integrate/event_landing.h): what `split_at_events` gives a fixed
 // mesh. The caller ends steps on the discontinuities it knows in advance (stage boundaries, tilt
 // window edges) by choosing the step targets; this stepper handles the state-dependent ones
 // (atmosphere layer edges, Mach branch points) and the stopping events (impact, pitch-over).
