@@ -4,17 +4,15 @@ namespace ascent {
 
 AtmosphereProfile atmosphere_profile(const EnvironmentSettings& environment, double altitude_m) {
   switch (environment.atmosphere) {
-    case AtmosphereModel::rally6: {
-      const AtmosphereSample s = rally6_atmosphere(altitude_m);
-      return ideal_gas_profile(s.pressure_pa, s.density_kg_m3);
-    }
     case AtmosphereModel::vacuum: return vacuum_profile();
     case AtmosphereModel::us1976: return us1976_profile(altitude_m);
     case AtmosphereModel::exponential:
       return exponential_profile(environment.exponential_atmosphere, environment.sea_level_pressure_pa, altitude_m);
     case AtmosphereModel::table: return table_atmosphere_profile(*environment.atmosphere_table, altitude_m);
+    default: break;  // rally6, and every model without a temperature of its own
   }
-  return vacuum_profile();
+  const AtmosphereSample s = atmosphere(environment, altitude_m);
+  return ideal_gas_profile(s.pressure_pa, s.density_kg_m3);
 }
 
 std::vector<double> atmosphere_edges_m(const EnvironmentSettings& environment) {
@@ -31,8 +29,7 @@ std::vector<double> atmosphere_edges_m(const EnvironmentSettings& environment) {
       // vacuum above the last.
       for (const AtmosphereTableRow& row : environment.atmosphere_table->rows) edges.push_back(row.altitude_m);
       break;
-    case AtmosphereModel::vacuum:
-    case AtmosphereModel::exponential: break;
+    default: break;  // vacuum, exponential and every model smooth in altitude: no edges
   }
   return edges;
 }
