@@ -8,6 +8,7 @@
 #include "loader/checked.h"
 #include "loader/field_table.h"
 #include "loader/load_mission.h"
+#include "loader/resolved_tree.h"
 #include "output/json_writer.h"
 #include "vehicle/derive_stages.h"
 
@@ -350,8 +351,10 @@ void write_block(JsonWriter& out, const Checked& c, const BlockSpec& spec) {
 
 }  // namespace
 
+loader::Checked resolved_tree(const MissionSettings& m) { return mission(m); }
+
 void write_resolved_mission(JsonWriter& out, const MissionSettings& m) {
-  write_block(out, mission(m), loader::mission_block());
+  write_block(out, resolved_tree(m), loader::mission_block());
 }
 
 }  // namespace ascent
