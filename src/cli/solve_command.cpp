@@ -10,6 +10,7 @@
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
 #include "loader/load_mission.h"
+#include "loader/mission_yaml.h"
 #include "output/injection_output.h"
 #include "output/iteration_log.h"
 #include "output/output_folder.h"
@@ -17,6 +18,7 @@
 #include "output/text_report.h"
 #include "output/trajectory_csv.h"
 #include "output/vehicle_report.h"
+#include "solve/resolved_settings.h"
 #include "solve/solve_mission.h"
 
 namespace ascent {
@@ -92,6 +94,10 @@ int run_solve(const SolveOptions& options) {
   folder.write_file("summary.json", json);
   // One row per launch azimuth, beside the summary (whose `injection` is the first row).
   if (summary.ok() && !summary.injections.empty()) folder.write_file("injection-table.csv", injection_table_csv(summary));
+  // The mission as flown, a regression case of its own; a failed run has no flight to give.
+  if (summary.ok()) {
+    folder.write_file(kResolvedMissionFile, resolved_mission_yaml(resolved_settings(mission, summary, folder.target())));
+  }
   folder.commit();
 
   const std::string result = options.format == "json" ? json : text_report(summary, mission);

@@ -56,7 +56,8 @@ void check_replaceable(const fs::path& target, const std::string& shown) {
 }  // namespace
 
 bool is_ascent_output_file(std::string_view name) {
-  return name == "summary.json" || name == "trajectory.csv" || name == "injection-table.csv";
+  return name == "summary.json" || name == "trajectory.csv" || name == "injection-table.csv" ||
+         name == kResolvedMissionFile;
 }
 
 StagedFolder::StagedFolder(const fs::path& target) : shown_(target.string()) {

@@ -47,6 +47,9 @@ class StagedFolder {
   bool committed_ = false;
 };
 
+// The mission as a successful solve flew it (solve/resolved_settings.h), beside summary.json.
+inline constexpr std::string_view kResolvedMissionFile = "mission-resolved.yaml";
+
 // The files a folder may hold for ascent to replace it.
 bool is_ascent_output_file(std::string_view name);
 

@@ -13,7 +13,7 @@ MISSION="$SOURCE_DIR/missions/rally6/fig7-two-goals.yaml"
 
 run list "$ASCENT" solve "$MISSION" --out "$SCRATCH/runs/list" --set 'launch_site.azimuth=[90 deg, 0 deg, 270 deg]'
 expect_status list 0
-expect_entries "$SCRATCH/runs/list" "injection-table.csv summary.json trajectory.csv"
+expect_entries "$SCRATCH/runs/list" "injection-table.csv mission-resolved.yaml summary.json trajectory.csv"
 table="$SCRATCH/runs/list/injection-table.csv"
 [[ $(head -1 "$table") == "launch_azimuth_deg,inertial_speed_km_s,inertial_flight_path_angle_rad,inertial_azimuth_deg,inclination_deg,semi_major_axis_km,eccentricity,perigee_altitude_km,apogee_altitude_km,period_s,orbit,rotation_speed_km_s" ]] ||
   fail "header: $(head -1 "$table")"

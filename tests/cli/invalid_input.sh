@@ -75,7 +75,7 @@ expect_nothing_flown target_is_file
 cp "$SCRATCH/runs/good/summary.json" "$SCRATCH/good-summary.json"
 run keeps_old "$ASCENT" solve "$PROBLEM1" --out "$SCRATCH/runs/good" --set 'burn1.intervals=0'
 expect_status keeps_old 2
-expect_entries "$SCRATCH/runs/good" "summary.json trajectory.csv"
+expect_entries "$SCRATCH/runs/good" "mission-resolved.yaml summary.json trajectory.csv"
 cmp -s "$SCRATCH/runs/good/summary.json" "$SCRATCH/good-summary.json" || fail "an invalid run changed an earlier output"
 expect_entries "$SCRATCH/runs" "file good mine"
 

@@ -37,7 +37,7 @@ summary="$SCRATCH/runs/ok/summary.json"
 # The live log: one line per flight, values and residuals as lists.
 grep -qE '^targets\.1 \[burn1\.tilt\.amplitude, burn2\.tilt\.amplitude\]  trial 1: values \[-0\.006, -0\.007034643\], residuals \[' \
   "$SCRATCH/ok.err" || fail "no Newton log line: $(head -c 400 "$SCRATCH/ok.err")"
-expect_entries "$SCRATCH/runs/ok" "injection-table.csv summary.json trajectory.csv"
+expect_entries "$SCRATCH/runs/ok" "injection-table.csv mission-resolved.yaml summary.json trajectory.csv"
 
 # expect_failure NAME TERMINATION REASON-SUBSTRING --set ...: the fixture fails that way.
 expect_failure() {

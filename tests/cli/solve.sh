@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `ascent solve` on a mission that converges: exit 0, both output files, stdout the result only,
+# `ascent solve` on a mission that converges: exit 0, the output files, stdout the result only,
 # the iteration log on stderr, atomic replacement of an earlier run. Reference: interface.md
 # ("Outputs of solve": the CSV header, one row at launch then a start row and one per step for
 # each stage; the summary.json keys) and missions/rally6/problem-1.yaml (its intervals).
@@ -9,7 +9,7 @@ outdir="$SCRATCH/runs/p1"
 run text "$ASCENT" solve "$PROBLEM1" --out "$outdir"
 expect_status text 0
 expect_entries "$SCRATCH/runs" "p1"
-expect_entries "$outdir" "summary.json trajectory.csv"
+expect_entries "$outdir" "mission-resolved.yaml summary.json trajectory.csv"
 
 # trajectory.csv. Rows: launch, which is also burn1's start row (one point, one row), then per
 # stage one row per step and, from the second stage on, its start row, so that each stage

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Every key and column ascent writes is documented: check_output_keys.py --root SOURCE_DIR --ascent ASCENT
 
-Reference: the README's Outputs section, which promises to describe every key of summary.json and
+Reference: the README's Outputs section, which promises to describe every key of summary.json,
 every column of trajectory.csv and injection-table.csv (issue 11, item 12: 24 keys had drifted out
-of it). The outputs are not listed here by hand: the script solves every shipped mission and the
+of it) and every file of the output folder (mission-resolved.yaml, issue 12, item 2). The outputs are not listed here by hand: the script solves every shipped mission and the
 runs in EXTRA_RUNS, which exist to make the writer emit the records a shipped mission does not (a
 failure, warnings, a capability against a speed floor), walks every key of every summary.json at
 every depth (every item of every list, not only the first), and fails on each one the Outputs
@@ -116,6 +116,8 @@ def main():
                 paths = list(key_paths(json.load(f)))
             for path, key in paths:
                 emitted.setdefault(key, f"summary.json {path}, from {shown}")
+            for name in sorted(os.listdir(out)):  # every file of the folder, mission-resolved.yaml too
+                emitted.setdefault(name, f"a file of the output folder, from {shown}")
             for name in ("trajectory.csv", "injection-table.csv"):
                 if os.path.exists(os.path.join(out, name)):
                     for column in csv_header(os.path.join(out, name)):

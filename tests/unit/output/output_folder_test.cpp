@@ -87,6 +87,24 @@ TEST_F(OutputFolderTest, ReplacesAnEarlierRunWhole) {
   EXPECT_EQ(read(target / "summary.json"), "new\n");
 }
 
+TEST_F(OutputFolderTest, ReplacesARunThatWroteEveryFile) {
+  // A run that ended ok and wrote all four files; the next one replaces them all.
+  const fs::path target = root_ / "mission";
+  fs::create_directory(target);
+  for (const char* name : {"summary.json", "trajectory.csv", "injection-table.csv", "mission-resolved.yaml"}) {
+    EXPECT_TRUE(is_ascent_output_file(name)) << name;
+    write(target / name, "old\n");
+  }
+  EXPECT_EQ(kResolvedMissionFile, "mission-resolved.yaml");
+  {
+    StagedFolder folder(target);
+    folder.write_file("summary.json", "new\n");
+    folder.commit();
+  }
+  EXPECT_EQ(entries(target), std::set<std::string>{"summary.json"});
+  EXPECT_FALSE(is_ascent_output_file("mission.yaml"));  // a mission of the user's is not ours to replace
+}
+
 TEST_F(OutputFolderTest, RefusesToReplaceAFolderOfForeignFiles) {
   const fs::path target = root_ / "precious";
   fs::create_directory(target);
