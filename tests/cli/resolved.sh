@@ -8,7 +8,8 @@
 # For every shipped mission and every fixture under tests/fixtures/good and tests/fixtures/newton:
 # solve it; if it ends ok, solve its mission-resolved.yaml and require trajectory.csv (and
 # injection-table.csv) byte-identical and summary.json identical but for what the first solve
-# iterated (mission name, targets, capability, mission_resolved); if it fails, require no file.
+# iterated (mission name, targets, capability, mission_resolved), and the file valid against the
+# schema as another YAML 1.2 reader (ruamel) reads it; if it fails, require no file.
 # Then table files named relative to the new file, and an explicitly failed solve.
 source "$(dirname "$0")/lib.sh"
 
@@ -42,10 +43,16 @@ for mission in missions/*/*.yaml tests/fixtures/good/*.yaml tests/fixtures/newto
     cmp -s "$first/injection-table.csv" "$second/injection-table.csv" ||
       fail "$mission: injection-table.csv of mission-resolved.yaml differs"
   fi
-  "$PYTHON" - "$first/summary.json" "$second/summary.json" <<'PY' || fail "$mission: the second summary differs (above)"
+  "$PYTHON" - "$first/summary.json" "$second/summary.json" "$resolved" "$SOURCE_DIR/schemas/mission.schema.json" <<'PY' ||
 import json, sys
+import jsonschema
+from ruamel.yaml import YAML
 first, second = (json.load(open(p)) for p in sys.argv[1:3])
 problems = []
+# Another YAML 1.2 reader and the schema editors use take the file as the loader does.
+document = YAML(typ="safe", pure=True).load(open(sys.argv[3], "rb").read())
+for error in jsonschema.Draft7Validator(json.load(open(sys.argv[4]))).iter_errors(document):
+    problems.append(f"schema: {'/'.join(map(str, error.absolute_path))}: {error.message[:200]}")
 if second["targets"]:
     problems.append(f"the second solve iterated: {len(second['targets'])} target(s)")
 if "capability" in second:
@@ -60,6 +67,7 @@ for p in problems:
     print("  " + p, file=sys.stderr)
 sys.exit(1 if problems else 0)
 PY
+    fail "$mission: the second summary or the file differs from what it should be (above)"
   run "$key-validate" "$ASCENT" validate "$resolved"
   expect_status "$key-validate" 0
   if grep -q '^expect:' "$resolved"; then
