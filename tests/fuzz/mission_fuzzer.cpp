@@ -12,7 +12,9 @@
 //  * the loader throwing anything but InputError, or an InputError whose message does not start
 //    with the name of what was read ("m.yaml" or "--set") or says nothing;
 //  * a loaded mission whose resolved form (summary.json's mission_resolved) does not load again:
-//    resolved_mission.cpp promises that it gives the same settings back;
+//    resolved_mission.cpp promises that it gives the same settings back; nor its YAML form
+//    (mission-resolved.yaml's writer), or not to the same settings;
+//  * an ok solve whose mission-resolved.yaml does not load, or flies to another final state;
 //  * a solve that fails without a reason, or a summary.json that is not one well-formed JSON
 //    document (checked with yaml-cpp: JSON is YAML 1.2);
 //  * anything but an Interrupted-like budget stop escaping the solve;
@@ -42,10 +44,12 @@
 
 #include "check/expectations.h"
 #include "loader/load_mission.h"
+#include "loader/mission_yaml.h"
 #include "output/json_writer.h"
 #include "output/summary_json.h"
 #include "output/text_report.h"
 #include "output/trajectory_csv.h"
+#include "solve/resolved_settings.h"
 #include "solve/solve_mission.h"
 #include "sweep/case_runner.h"
 #include "sweep/sweep_csv.h"
@@ -138,6 +142,36 @@ void check_resolved_round_trip(const ascent::MissionSettings& mission) {
   } catch (const ascent::InputError& error) {
     finding("a loaded mission whose resolved form does not load", std::string(error.what()) + "\n" + out.str());
   }
+  const std::string yaml = ascent::resolved_mission_yaml(mission);
+  ascent::MissionSettings again;
+  try {
+    again = ascent::load_mission_text(yaml, kMissionName);
+  } catch (const ascent::InputError& error) {
+    finding("a loaded mission whose YAML form does not load", std::string(error.what()) + "\n" + yaml);
+  }
+  ascent::JsonWriter out_again;
+  ascent::write_resolved_mission(out_again, again);
+  if (out_again.str() != out.str()) finding("a loaded mission whose YAML form loads to other settings", yaml);
+}
+
+// mission-resolved.yaml of an ok solve, written for the working directory (where kMissionName
+// is), loads and flies to the same final state without a target.
+void check_resolved_flight(const ascent::MissionSettings& mission, const ascent::Summary& summary) {
+  const std::string yaml = ascent::resolved_mission_yaml(ascent::resolved_settings(mission, summary, "."));
+  ascent::MissionSettings resolved;
+  try {
+    resolved = ascent::load_mission_text(yaml, kMissionName);
+  } catch (const ascent::InputError& error) {
+    finding("an ok solve whose mission-resolved.yaml does not load", std::string(error.what()) + "\n" + yaml);
+  }
+  const ascent::Summary again = ascent::solve_mission(resolved);
+  const auto same = [](const ascent::StateRecord& a, const ascent::StateRecord& b) {
+    return a.time_s == b.time_s && a.speed_m_s == b.speed_m_s && a.flight_path_angle_rad == b.flight_path_angle_rad &&
+           a.altitude_m == b.altitude_m && a.range_m == b.range_m && a.mass_kg == b.mass_kg;
+  };
+  if (!again.ok() || !again.targets.empty() || !again.final || !same(*again.final, *summary.final)) {
+    finding("an ok solve whose mission-resolved.yaml flies another flight", yaml);
+  }
 }
 
 void check_json(const std::string& json) {
@@ -171,6 +205,7 @@ void solve_briefly(ascent::MissionSettings mission) {
   check_json(json);
   ascent::text_report(summary, mission);
   if (mission.expect) ascent::describe(ascent::check_expectations(*mission.expect, summary, mission));
+  if (summary.ok()) check_resolved_flight(mission, summary);
 }
 
 // Fields of one CSV line (RFC 4180: quoted fields may hold commas and doubled quotes).
