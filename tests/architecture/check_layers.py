@@ -109,6 +109,9 @@ def check(src, out=sys.stdout, err=sys.stderr):
 
 
 # ---- self-test: the checker must find what is planted, and only that ------------------------
+# Where the expected results come from: the trees below, written by hand. CLEAN_TREE follows
+# every rule (including a commented-out include and a same-folder one); each PLANTED file breaks
+# exactly the rule its entry names, at the line it names, and nothing else.
 
 CLEAN_TREE = {
     "main.cpp": ['#include "cli/run_cli.h"'],
