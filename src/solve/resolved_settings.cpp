@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "loader/field_table.h"
 #include "loader/si_units.h"
 #include "solve/payload_capability.h"
 #include "solve/set_values.h"
@@ -16,10 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The field table's limit on `name` (loader/field_table.cpp): the suffix must not push a long
-// name past it, or the file would not load.
-constexpr std::size_t kMaxNameLength = 128;
 constexpr std::string_view kSuffix = "-resolved";
+
+// `name` with the suffix, cut first so that a long name stays within the table's limit: the file
+// must load.
+std::string resolved_name(const std::string& name) {
+  const std::size_t limit = loader::mission_block().field("name")->max_length;
+  return name.substr(0, limit > 0 ? limit - kSuffix.size() : name.size()) + std::string(kSuffix);
+}
 
 std::string with_unit(double value, const char* unit) {
   return *unit ? fmt::format("{} {}", value, unit) : fmt::format("{}", value);
@@ -96,7 +101,7 @@ MissionSettings resolved_settings(const MissionSettings& mission, const Summary&
   std::string joined;
   for (const std::string& s : solved) joined += (joined.empty() ? "" : "; ") + s;
   m.description = fmt::format("{} resolved: {}", mission.name, joined.empty() ? "nothing to solve, no targets" : joined);
-  m.name = mission.name.substr(0, kMaxNameLength - kSuffix.size()) + std::string(kSuffix);
+  m.name = resolved_name(mission.name);
 
   m.environment.atmosphere_table_file = relative_to(m.environment.atmosphere_table_file, folder);
   m.environment.aerodynamics_table_file = relative_to(m.environment.aerodynamics_table_file, folder);
