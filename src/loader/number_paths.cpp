@@ -54,9 +54,10 @@ bool NumberPath::in_stage() const { return !route.empty() && route.front().block
 bool NumberPath::in_vehicle() const { return !route.empty() && route.front().block->key == "vehicle"; }
 std::size_t NumberPath::stage_index() const { return route.front().item; }
 
-std::string NumberPath::suffix() const {
-  const auto dot = text.find('.');
-  return dot == std::string::npos ? text : text.substr(dot + 1);
+std::string_view NumberPath::suffix() const {
+  const std::string_view all = text;
+  const auto dot = all.find('.');
+  return dot == std::string_view::npos ? all : all.substr(dot + 1);
 }
 
 std::string list_item_path(const std::string& list_path, const std::string* id, std::size_t index) {

@@ -27,7 +27,7 @@ struct NumberPath {
   double read(const MissionSettings& mission) const;
   void write(MissionSettings& mission, double value) const;
   // The suffix after the route's first item: "tilt.amplitude" for burn1.tilt.amplitude.
-  std::string suffix() const;
+  std::string_view suffix() const;
   bool in_stage() const;           // under a stage of motion (route starts at `stages`)
   bool in_vehicle() const;         // under `vehicle`
   std::size_t stage_index() const;  // in_stage(): which stage

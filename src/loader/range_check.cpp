@@ -20,26 +20,49 @@ std::string value_words(std::string_view prefix, const FieldSpec& field, double 
   return fmt::format("{}{} {}{} {}", prefix, key, value, unit, broken);
 }
 
-// The first number of a block (and of its sub-blocks: a stage's tilt) outside its bound.
-std::string bounds_broken(const BlockSpec& spec, const void* block, const std::string& prefix) {
+bool within_bound(const FieldSpec& field, double value) {
+  switch (field.bound) {
+    case Bound::any: return true;
+    case Bound::finite: return std::isfinite(value);
+    case Bound::non_negative: return std::isfinite(value) && value >= 0.0;
+    case Bound::positive: return std::isfinite(value) && value > 0.0;
+    case Bound::within: return field.exclusive ? value > field.lower && value < field.upper
+                                               : value >= field.lower && value <= field.upper;
+  }
+  return true;
+}
+
+// A number outside its bound, and the key of the sub-block it is in ("tilt"), if any.
+struct Broken {
+  const FieldSpec* field = nullptr;
+  double value = 0.0;
+  std::string_view in_block;
+};
+
+// The first number of a block, and of its sub-blocks and lists (a stage's tilt, the vehicle's
+// stages), outside its bound, skipping the mission's stages when `skip_stages`. No text is made:
+// this runs for every trial and every sweep case, and finds nothing almost always.
+Broken first_broken(const BlockSpec& spec, const void* block, std::string_view in_block = {}, bool skip_stages = false) {
   for (const FieldSpec& field : spec.fields) {
-    if (field.number.get != nullptr && field.bound != Bound::any && field.number.present(block)) {
+    if (field.number.get != nullptr) {
+      if (field.bound == Bound::any || !field.number.present(block)) continue;
       const double value = field.number.get(block);
-      if (const std::string broken = bound_broken(field, value); !broken.empty()) {
-        return value_words(prefix, field, value, broken);
-      }
+      if (!within_bound(field, value)) return {&field, value, in_block};
+      continue;
     }
-    if (field.type == FieldType::block && field.settings.count != nullptr && field.settings.count(block) == 1) {
-      const void* sub = field.settings.item(const_cast<void*>(block), 0);
-      if (std::string problem = bounds_broken(*field.block, sub, prefix + std::string(field.key) + " "); !problem.empty()) {
-        return problem;
-      }
+    if (field.settings.count == nullptr || (skip_stages && field.key == "stages")) continue;
+    const std::size_t n = field.settings.count(block);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (Broken b = first_broken(*field.block, field.settings.item(const_cast<void*>(block), i), field.key); b.field) return b;
     }
   }
   return {};
 }
 
-const BlockSpec& stage_spec() { return *mission_block().field("stages")->block; }
+const BlockSpec& stage_spec() {
+  static const BlockSpec& spec = *mission_block().field("stages")->block;
+  return spec;
+}
 
 }  // namespace
 
@@ -48,22 +71,21 @@ bool tilt_window_fits(const TiltSettings& tilt, double stage_duration_s) {
 }
 
 std::string bound_broken(const FieldSpec& field, double value) {
+  if (within_bound(field, value)) return {};
   switch (field.bound) {
-    case Bound::any: return {};
-    case Bound::finite: return std::isfinite(value) ? "" : "is not finite";
-    case Bound::non_negative: return std::isfinite(value) && value >= 0.0 ? "" : "is negative";
-    case Bound::positive: return std::isfinite(value) && value > 0.0 ? "" : "is not positive";
-    case Bound::within: {
-      const bool inside = field.exclusive ? value > field.lower && value < field.upper
-                                          : value >= field.lower && value <= field.upper;
-      return inside ? "" : "is not " + std::string(field.bound_words);
-    }
+    case Bound::finite: return "is not finite";
+    case Bound::non_negative: return "is negative";
+    case Bound::positive: return "is not positive";
+    case Bound::within: return "is not " + std::string(field.bound_words);
+    case Bound::any: break;
   }
   return {};
 }
 
 std::string stage_out_of_range(const StageSettings& stage) {
-  if (std::string problem = bounds_broken(stage_spec(), &stage, ""); !problem.empty()) return problem;
+  if (const Broken b = first_broken(stage_spec(), &stage); b.field) {
+    return value_words(b.in_block.empty() ? "" : std::string(b.in_block) + " ", *b.field, b.value, bound_broken(*b.field, b.value));
+  }
   if (stage.vacuum_thrust_n > 0.0 && !(stage.mass_flow_kg_s > 0.0))
     return fmt::format("vacuum thrust {} N without mass flow", stage.vacuum_thrust_n);
   const double end_mass_kg = stage_end_mass_kg(stage);
@@ -89,12 +111,16 @@ std::string settings_out_of_range(const MissionSettings& mission) {
     if (std::string problem = stage_out_of_range(stage); !problem.empty()) return stage.id + ": " + problem;
   }
   if (std::string problem = staging_out_of_range(mission.stages); !problem.empty()) return problem;
-  for (const NumberPath& path : number_paths(mission)) {
-    if (path.in_stage() || path.field->bound == Bound::any) continue;  // the stages' are checked above
-    const double value = path.read(mission);
-    if (const std::string broken = bound_broken(*path.field, value); !broken.empty()) {
-      const auto& units = units::info(path.field->unit).units;
-      return fmt::format("{} {}{} {}", path.text, value, units.empty() ? "" : " " + std::string(units.front().name), broken);
+  // The stages' numbers are checked above; the rest are found without text, and only one out of
+  // its bound is named, by its path.
+  if (first_broken(mission_block(), &mission, {}, true).field) {
+    for (const NumberPath& path : number_paths(mission)) {
+      if (path.in_stage()) continue;
+      const double value = path.read(mission);
+      if (const std::string broken = bound_broken(*path.field, value); !broken.empty()) {
+        const auto& units = units::info(path.field->unit).units;
+        return fmt::format("{} {}{} {}", path.text, value, units.empty() ? "" : " " + std::string(units.front().name), broken);
+      }
     }
   }
   // A target's numbers are bound by hand (target_binding.cpp): their forms span several keys.

@@ -18,7 +18,7 @@ using loader::mission_block;
 // The stage field a stage path names ("tilt.amplitude"), if a target may vary it.
 std::optional<StageField> stage_field_of(const loader::NumberPath& p) {
   if (!p.in_stage()) return std::nullopt;
-  const std::string suffix = p.suffix();
+  const std::string_view suffix = p.suffix();
   for (const loader::VariedField& v : loader::varied_fields()) {
     if (v.suffix == suffix) return v.field;
   }
