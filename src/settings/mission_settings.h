@@ -202,7 +202,7 @@ struct MissionSettings {
   std::optional<LaunchSiteSettings> launch_site;
   std::optional<ExpectSettings> expect;
   // The vehicle form: `stages` were derived from it (vehicle/derive_stages.h); after changing it,
-  // derive them again with derive_stages(MissionSettings&).
+  // write it through set_values() (solve/set_values.h), which derives them again.
   std::optional<VehicleSettings> vehicle;
   std::optional<CapabilitySettings> capability;  // solve for the largest payload instead
 };

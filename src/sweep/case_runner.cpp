@@ -8,6 +8,7 @@ namespace ascent::sweep {
 
 CaseRunner::CaseRunner(const MissionSettings& base, const SweepPlan& plan, const std::atomic<bool>& stop)
     : base_(base), plan_(plan), mission_(base) {
+  for (const auto& column : plan_.columns) through_set_values_.push_back(mission_value(column.path, 0.0).has_value());
   observers_.on_trial = [&stop](const TrialEvent&) {
     if (stop.load(std::memory_order_relaxed)) throw CaseAbandoned();
   };
@@ -27,14 +28,14 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
   // overwrites); the rest, which no derivation reads, after.
   stage_values_.clear();
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    if (auto value = mission_value(plan_.columns[j].path, values_[j])) stage_values_.push_back(*value);
+    if (through_set_values_[j]) stage_values_.push_back(*mission_value(plan_.columns[j].path, values_[j]));
   }
   if (std::string problem = set_values(mission_, stage_values_, RangeChecks::none); !problem.empty()) {
     outcome_.reason = "the vehicle cannot fly: " + problem;
     return outcome_;
   }
   for (std::size_t j = 0; j < plan_.columns.size(); ++j) {
-    if (!mission_value(plan_.columns[j].path, values_[j])) write_value(mission_, plan_.columns[j].path, values_[j]);
+    if (!through_set_values_[j]) write_value(mission_, plan_.columns[j].path, values_[j]);
   }
   outcome_.reason = settings_out_of_range(mission_);
   if (!outcome_.reason.empty()) return outcome_;

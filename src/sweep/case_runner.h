@@ -47,6 +47,7 @@ class CaseRunner {
   SolveObservers observers_;
   MissionSettings mission_;  // the scratch copy a case writes its values into
   std::vector<MissionValue> stage_values_;  // the case's values that set_values() writes
+  std::vector<bool> through_set_values_;    // per column, decided once per sweep
   std::vector<double> values_;
   CaseOutcome outcome_;
 };

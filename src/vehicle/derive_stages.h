@@ -9,7 +9,7 @@
 // the next burn's ignition drops every stage below the one that burns (the report keeps the first
 // stage through the first coast: 136000 lb), or until a stage of motion drops it explicitly.
 // Pure functions, no I/O; the loader calls them when binding, a sweep or the capability search
-// calls derive_stages(MissionSettings&) again after changing the vehicle.
+// writes a changed value through set_values() (solve/set_values.h), which derives the stages again.
 #pragma once
 
 #include <cstddef>
