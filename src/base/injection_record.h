@@ -2,6 +2,8 @@
 // in its summary, the outputs and the checks read it: a plain record below all of them.
 #pragma once
 
+#include <limits>
+
 #include "base/orbit_kind.h"
 
 namespace ascent {
@@ -22,6 +24,13 @@ struct Injection {
   double perigee_altitude_m = 0.0;              // below 0 for a suborbital one
   double apogee_altitude_m = 0.0;               // NaN for an escape orbit
   double period_s = 0.0;                        // NaN unless closed
+  // From the flown inertial state (flight: rotating_earth) only; NaN in the post-hoc correction,
+  // which has no node or perigee direction, and NaN where undefined: raan and the argument of
+  // perigee when sin i < 1e-9, the argument of perigee and the true anomaly when e < 1e-9.
+  double raan_rad = std::numeric_limits<double>::quiet_NaN();  // 0 to 2 pi
+  double argument_of_perigee_rad = std::numeric_limits<double>::quiet_NaN();
+  double true_anomaly_rad = std::numeric_limits<double>::quiet_NaN();
+  bool flown = false;  // true: the flown 3-D inertial state; false: Eq. (25)-(26) after the fact
 };
 
 }  // namespace ascent

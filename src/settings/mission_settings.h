@@ -20,6 +20,21 @@ struct TiltSettings {
   double duration_s = 0.0;       // td
 };
 
+// One node of an attitude table: an angle at a time of its stage (stage time, s).
+struct AttitudeNode {
+  double time_s = 0.0;
+  double angle_rad = 0.0;
+};
+
+// The 3-D model's steering by tables (`attitude:`, instead of `tilt`): the body axis's
+// elevation theta above the local horizontal (pitch) and the azimuth beta of its horizontal part
+// (heading), each linear in stage time between nodes and constant outside them. Node times are
+// at least two, strictly increasing, >= 0; nodes past the stage's end are allowed and unused.
+struct AttitudeSettings {
+  std::vector<AttitudeNode> pitch;
+  std::vector<AttitudeNode> heading;  // empty: the launch azimuth throughout
+};
+
 // One stage of motion (a burn or a coast), as the listing's per-stage arrays hold it.
 struct StageSettings {
   std::string id;
@@ -31,6 +46,7 @@ struct StageSettings {
   double diameter_m = 0.0;        // DI; reference area S = pi d^2 / 4
   int intervals = 1;              // NI: RK4 steps in this stage
   std::optional<TiltSettings> tilt;  // absent: alpha = 0 (gravity turn)
+  std::optional<AttitudeSettings> attitude;  // rotating_earth only; never with `tilt`
 };
 
 enum class AtmosphereModel { rally6, vacuum, us1976, exponential, table };
@@ -40,6 +56,8 @@ struct EnvironmentSettings {
   double gravitational_parameter_m3_s2 = 3.986012e14;  // K of Eq. (1), (2)
   double earth_radius_m = 6378145.0;                   // R
   double sea_level_pressure_pa = 101325.0;             // p(0) of Eq. (6)
+  double rotation_rate_rad_s = 7.292116e-5;            // omega_E: Eq. (25)-(26), and the 3-D model's Earth
+  double j2 = 0.0;                                     // the 3-D model's oblateness term; 0: a spherical field
   AtmosphereModel atmosphere = AtmosphereModel::rally6;
   AerodynamicsModel aerodynamics = AerodynamicsModel::rally6;
   // The parameters of the model chosen (the others stay empty). Tables are shared, not copied:
@@ -71,6 +89,14 @@ struct PitchOverSettings {
   double flight_path_angle_rad = 0.0;
 };
 
+// Which equations fly the mission: the report's planar Eq. (16)-(20) over a stationary Earth, or
+// a point mass in three dimensions (ECI position and velocity) over a rotating spherical Earth.
+enum class FlightModel { planar, rotating_earth };
+
+struct FlightSettings {
+  FlightModel model = FlightModel::planar;
+};
+
 struct LaunchSettings {
   std::optional<PitchOverSettings> pitch_over;  // absent: the report's launch (psi stays pi/2 until a tilt)
 };
@@ -86,15 +112,40 @@ enum class StageField {
   tilt_amplitude,
   tilt_start,
   tilt_duration,
+  attitude_pitch,    // node `node` of the pitch table, its angle
+  attitude_heading,  // node `node` of the heading table, its angle
 };
 
 struct StageParameter {
   std::size_t stage_index = 0;
   StageField field = StageField::tilt_amplitude;
+  std::size_t node = 0;  // attitude fields: the node's index from 0 (paths count from 1)
 };
 
 // What a target's goal constrains: a component of the state at the end of its `at` stage.
-enum class GoalKind { flight_path_angle, altitude, speed, range };
+// The first four and `mass` read the state; the inertial and orbit goals read the flown inertial
+// state (rotating_earth) or the post-hoc injection of `launch_site` (planar); the last six exist
+// in the 3-D model only.
+enum class GoalKind {
+  flight_path_angle,
+  altitude,
+  speed,
+  range,
+  inertial_speed,
+  inertial_flight_path_angle,
+  semi_major_axis,
+  eccentricity,
+  inclination,
+  perigee_altitude,
+  apogee_altitude,
+  mass,
+  raan,
+  argument_of_perigee,
+  latitude,
+  longitude,
+  heading,
+  crossrange,
+};
 
 // A stage value a target adjusts.
 struct TargetVariable {
@@ -129,14 +180,15 @@ struct TargetSettings {
 // Where Eq. (25)-(26) take the launch: the summary's `injection` and injection-table.csv.
 enum class AzimuthForm { value, list, range };
 struct LaunchSiteSettings {
-  double latitude_rad = 0.0;              // L0
+  double latitude_rad = 0.0;              // L0, geocentric
+  double longitude_rad = 0.0;             // the pad's (rotating_earth); Earth-fixed, east positive
   std::vector<double> azimuths_rad;       // a0 from north through east, in order; the first is
                                           // the summary's `injection`
   AzimuthForm azimuth_form = AzimuthForm::value;  // how `azimuth` was written (a range expanded)
   double azimuth_from_rad = 0.0;          // the range, when azimuth_form is range
   double azimuth_to_rad = 0.0;
   double azimuth_step_rad = 0.0;
-  std::size_t rotation_stage_index = 0;   // y1 is the altitude at the end of this stage
+  std::size_t rotation_stage_index = 0;   // y1 is the altitude at the end of this stage (planar only)
 };
 
 // One expected number: passes when |got - value| <= tolerance or <= rel_tolerance * |value|.
@@ -194,6 +246,7 @@ struct MissionSettings {
   std::string source;  // the file it came from ("-" or "<stdin>" for standard input)
   std::string name;
   std::string description;
+  FlightSettings flight;
   EnvironmentSettings environment;
   IntegratorSettings integrator;
   LaunchSettings launch;
