@@ -887,12 +887,43 @@ units::Kind varied_kind(StageField field) {
 }
 
 const std::vector<GoalSpec>& goals() {
+  using S = GoalScope;
+  // Tolerances by kind: 1e-6 rad, 1 m, 1e-3 m/s as the contract's; eccentricity 1e-6 (a 7 km
+  // orbit is 1e-6 of its radius off round); mass 1e-3 kg.
   static const std::vector<GoalSpec> specs = {
       {"flight_path_angle", GoalKind::flight_path_angle, Kind::angle, 1e-6,
-       [](const State& s) { return s.flight_path_angle_rad; }},
-      {"altitude", GoalKind::altitude, Kind::length, 1.0, [](const State& s) { return s.altitude_m; }},
-      {"speed", GoalKind::speed, Kind::speed, 1e-3, [](const State& s) { return s.speed_m_s; }},
-      {"range", GoalKind::range, Kind::length, 1.0, [](const State& s) { return s.range_m; }},
+       [](const GoalPoint& p) { return p.state.flight_path_angle_rad; }},
+      {"altitude", GoalKind::altitude, Kind::length, 1.0, [](const GoalPoint& p) { return p.state.altitude_m; }},
+      {"speed", GoalKind::speed, Kind::speed, 1e-3, [](const GoalPoint& p) { return p.state.speed_m_s; }},
+      {"range", GoalKind::range, Kind::length, 1.0, [](const GoalPoint& p) { return p.state.range_m; }},
+      {"inertial_speed", GoalKind::inertial_speed, Kind::speed, 1e-3,
+       [](const GoalPoint& p) { return p.injection.inertial_speed_m_s; }, S::both_with_injection, false, true},
+      {"inertial_flight_path_angle", GoalKind::inertial_flight_path_angle, Kind::angle, 1e-6,
+       [](const GoalPoint& p) { return p.injection.inertial_flight_path_angle_rad; }, S::both_with_injection, false,
+       true},
+      {"semi_major_axis", GoalKind::semi_major_axis, Kind::length, 1.0,
+       [](const GoalPoint& p) { return p.injection.semi_major_axis_m; }, S::both_with_injection, false, true},
+      {"eccentricity", GoalKind::eccentricity, Kind::dimensionless, 1e-6,
+       [](const GoalPoint& p) { return p.injection.eccentricity; }, S::both_with_injection, false, true},
+      {"inclination", GoalKind::inclination, Kind::angle, 1e-6,
+       [](const GoalPoint& p) { return p.injection.inclination_rad; }, S::both_with_injection, false, true},
+      {"perigee_altitude", GoalKind::perigee_altitude, Kind::length, 1.0,
+       [](const GoalPoint& p) { return p.injection.perigee_altitude_m; }, S::both_with_injection, false, true},
+      {"apogee_altitude", GoalKind::apogee_altitude, Kind::length, 1.0,
+       [](const GoalPoint& p) { return p.injection.apogee_altitude_m; }, S::both_with_injection, false, true},
+      {"mass", GoalKind::mass, Kind::mass, 1e-3, [](const GoalPoint& p) { return p.state.mass_kg; }},
+      {"raan", GoalKind::raan, Kind::angle, 1e-6, [](const GoalPoint& p) { return p.injection.raan_rad; },
+       S::three_d_only, true, true},
+      {"argument_of_perigee", GoalKind::argument_of_perigee, Kind::angle, 1e-6,
+       [](const GoalPoint& p) { return p.injection.argument_of_perigee_rad; }, S::three_d_only, true, true},
+      {"latitude", GoalKind::latitude, Kind::angle, 1e-6, [](const GoalPoint& p) { return p.state.latitude_rad; },
+       S::three_d_only},
+      {"longitude", GoalKind::longitude, Kind::angle, 1e-6, [](const GoalPoint& p) { return p.state.longitude_rad; },
+       S::three_d_only, true},
+      {"heading", GoalKind::heading, Kind::angle, 1e-6, [](const GoalPoint& p) { return p.state.heading_rad; },
+       S::three_d_only, true},
+      {"crossrange", GoalKind::crossrange, Kind::length, 1.0, [](const GoalPoint& p) { return p.state.crossrange_m; },
+       S::three_d_only},
   };
   return specs;
 }

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "loader/settings_access.h"
-#include "physics/state.h"
+#include "base/goal_point.h"
 #include "settings/mission_settings.h"
 #include "units/quantity.h"
 
@@ -198,12 +198,20 @@ std::string_view name_of(const std::vector<Choice<Value>>& choices, Value value)
 }
 
 // A target's goal keys: the state at the end of its `at` stage they constrain.
+// Where a goal can be measured: in both flight models, the inertial and orbit goals of the planar
+// one from the post-hoc injection of `launch_site`; or in the 3-D model only.
+enum class GoalScope { both, both_with_injection, three_d_only };
+
 struct GoalSpec {
   std::string_view key;
   GoalKind goal;
   units::Kind unit;
-  double default_tolerance;          // SI
-  double (*of)(const State& state);  // the goal quantity of a flown state, SI
+  double default_tolerance;               // SI
+  double (*of)(const GoalPoint& point);  // the goal quantity at the flown point, SI
+  GoalScope scope = GoalScope::both;
+  bool circular = false;  // an angle on a circle: residuals are wrapped to (-180 deg, 180 deg]
+  // Read from point.injection: the trial computes the injection only for targets with such a goal.
+  bool reads_injection = false;
 };
 const std::vector<GoalSpec>& goals();
 const GoalSpec& goal_spec(GoalKind goal);

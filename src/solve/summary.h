@@ -10,6 +10,7 @@
 #include "base/injection_record.h"
 #include "base/state_record.h"
 #include "base/termination.h"
+#include "settings/mission_settings.h"
 
 namespace ascent {
 
@@ -49,6 +50,7 @@ std::string vary_text(const TargetResult& target);
 struct StageEnd {
   std::string id;
   StateRecord end;
+  std::optional<Injection> orbit;  // 3-D: the orbit of the flown inertial state at this end
 };
 
 // Where the ideal speed went, over the whole final flight (see physics/loss_budget.h).
@@ -58,6 +60,9 @@ struct LossBudget {
   double drag_loss_m_s = 0.0;
   double steering_loss_m_s = 0.0;
   double back_pressure_loss_m_s = 0.0;
+  // 3-D only: the centrifugal term, the integral of v_rel . (omega x (omega x r)), so the budget
+  // closes on the air-relative speed (the Coriolis force does no work on v_rel).
+  std::optional<double> rotation_m_s;
   double integrated_ideal_m_s = 0.0;  // the integral of T_vac / M: equals the sum to the RK4 error
   struct Burn {
     std::string stage;
@@ -98,6 +103,7 @@ struct CapabilityResult {
 
 struct Summary {
   std::string mission;
+  FlightModel flight_model = FlightModel::planar;  // rotating_earth: the 3-D keys are in every state
   Termination termination = Termination::ok;
   std::string reason;  // one sentence, empty when ok
   // Where a failed flight stopped; absent for failures that are not tied to a point of flight.
