@@ -44,8 +44,11 @@ const TrialResult& TargetTrials::fly(const std::vector<double>& values) {
     result_.failed_flight = outcome;
     return fail(outcome.termination, trial_failure_text(mission_, outcome));
   }
+  GoalPoint point;
+  point.state = {outcome.time_s, outcome.state.speed_m_s, outcome.state.flight_path_angle_rad, outcome.state.altitude_m,
+                 outcome.state.range_m, 0.0};
   for (std::size_t i = 0; i < target_.goals.size(); ++i) {
-    result_.residuals[i] = loader::goal_spec(target_.goals[i].kind).of(outcome.state) - target_.goals[i].value;
+    result_.residuals[i] = loader::goal_spec(target_.goals[i].kind).of(point) - target_.goals[i].value;
   }
   result_.failure.reset();
   result_.failure_reason.clear();
