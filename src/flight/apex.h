@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "flight/flight_model.h"
 #include "physics/loss_budget.h"
 #include "physics/state.h"
 
@@ -35,12 +36,16 @@ inline void turn_at_apex(State& s) {
   s.flight_path_angle_rad += s.flight_path_angle_rad > 0.0 ? -M_PI : M_PI;
 }
 inline void turn_at_apex(BudgetedState& x) { turn_at_apex(x.state); }
+// The 3-D model has no apex to turn at: its velocity is a vector that passes through 0 on its own
+// (and its planar view's speed, a norm, never goes negative, so past_apex never holds there).
+inline void turn_at_apex(EciState&) {}
+inline void turn_at_apex(BudgetedEciState&) {}
 
 // What an observer sees of a state: a state just past the apex, which the flight loop turns as
 // soon as the integrator hands it back, already turned, so no row shows a negative speed.
 template <class X>
-X shown_turned(const X& x) {
-  if (!past_apex(flight_state(x))) return x;
+X shown_turned(const FlightPlan& plan, const X& x) {
+  if (!past_apex(flight_view(plan, x))) return x;
   X turned = x;
   turn_at_apex(turned);
   return turned;

@@ -36,13 +36,15 @@ struct FlightEventList {
 };
 
 // The two events that stop any flight, the report's fixed mesh included: the apex and impact.
+// The plan must outlive the list (the 3-D model's view reads its environment).
 template <class X>
-void add_stopping_events(FlightEventList<X>& list) {
+void add_stopping_events(const FlightPlan& plan, FlightEventList<X>& list) {
+  const FlightPlan* p = &plan;
   list.apex = list.events.size();
-  list.events.push_back({[](double, const X& x) { return apex_event_value(flight_state(x)); }, EventDirection::falling,
-                         EventAction::stop, "apex"});
+  list.events.push_back({[p](double, const X& x) { return apex_event_value(flight_view(*p, x)); },
+                         EventDirection::falling, EventAction::stop, "apex"});
   list.ground_impact = list.events.size();
-  list.events.push_back({[](double, const X& x) { return flight_state(x).altitude_m; }, EventDirection::falling,
+  list.events.push_back({[p](double, const X& x) { return flight_view(*p, x).altitude_m; }, EventDirection::falling,
                          EventAction::stop, "ground impact"});
 }
 
@@ -51,14 +53,14 @@ void add_stopping_events(FlightEventList<X>& list) {
 template <class X>
 FlightEventList<X> flight_events(const FlightPlan& plan, bool pitch_over_pending) {
   FlightEventList<X> list;
+  const FlightPlan* p = &plan;
   for (double edge : atmosphere_edges_m(plan.environment))
-    list.events.push_back({[edge](double, const X& x) { return flight_state(x).altitude_m - edge; },
+    list.events.push_back({[p, edge](double, const X& x) { return flight_view(*p, x).altitude_m - edge; },
                            EventDirection::either, EventAction::restart, "atmosphere layer edge"});
-  const EnvironmentSettings* environment = &plan.environment;
   for (double mach : aerodynamic_branch_mach(plan.environment))
-    list.events.push_back({[environment, mach](double, const X& x) {
-                             const State& s = flight_state(x);
-                             const AtmosphereSample air = atmosphere(*environment, s.altitude_m);
+    list.events.push_back({[p, mach](double, const X& x) {
+                             const State& s = flight_view(*p, x);
+                             const AtmosphereSample air = atmosphere(p->environment, s.altitude_m);
                              // No air, no Mach number: NaN is "no side" (never a crossing).
                              if (!(air.density_kg_m3 > 0.0)) return std::numeric_limits<double>::quiet_NaN();
                              return s.speed_m_s / air.speed_of_sound_m_s - mach;
@@ -67,10 +69,10 @@ FlightEventList<X> flight_events(const FlightPlan& plan, bool pitch_over_pending
   if (pitch_over_pending && plan.pitch_over && plan.pitch_over->altitude_m) {
     const double altitude = *plan.pitch_over->altitude_m;
     list.pitch_over = list.events.size();
-    list.events.push_back({[altitude](double, const X& x) { return flight_state(x).altitude_m - altitude; },
+    list.events.push_back({[p, altitude](double, const X& x) { return flight_view(*p, x).altitude_m - altitude; },
                            EventDirection::rising, EventAction::stop, "pitch-over altitude"});
   }
-  add_stopping_events(list);
+  add_stopping_events(plan, list);
   return list;
 }
 
@@ -84,6 +86,12 @@ inline std::vector<double> stage_breakpoints(const FlightPlan& plan, std::size_t
     times.push_back(stage.model.tilt.start_s);
     times.push_back(stage.model.tilt.start_s + stage.model.tilt.duration_s);
   }
+  // An attitude table's nodes (the 3-D model), and where the vertical rise ends.
+  if (stage.model.has_attitude) {
+    for (const AttitudeNode& node : stage.model.attitude.pitch) times.push_back(node.time_s);
+    for (const AttitudeNode& node : stage.model.attitude.heading) times.push_back(node.time_s);
+  }
+  if (plan.model == FlightModel::rotating_earth) times.push_back(stage.model.vertical_until_s);
   if (pitch_over_pending && plan.pitch_over && plan.pitch_over->time_s)
     times.push_back(*plan.pitch_over->time_s - stage.start_time_s);
   std::vector<double> out;

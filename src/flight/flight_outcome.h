@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "base/termination.h"
+#include "physics/eci_state.h"
 #include "physics/state.h"
 
 namespace ascent {
@@ -21,6 +22,8 @@ struct FlightOutcome {
   std::size_t stage_index = 0;  // where it ended: the last stage flown, or where it failed
   double time_s = 0.0;          // from launch
   State state;                  // at the end of the last stage flown, or the last good point
+                                // (in 3-D its planar view: air-relative speed and psi, altitude)
+  EciState eci;                 // 3-D: the state itself there
   IntegrationCounts counts;
 };
 

@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <cstring>
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace ascent {
@@ -10,15 +12,23 @@ namespace {
 // Start times summed in flight order every time, so a flight re-started from a stored state
 // sees bit for bit the times a flight from launch sees. Each stage keeps the launch-thrust rule
 // its plan was given (make_flight_plan below): it is the integrator's, not the stage's.
+//
+// The 3-D model's vertical rise lasts until the flight's first tilt window or first attitude stage
+// begins (a pitch-over ends it too, in the state): each stage learns where that is in its own time.
 void write_stages(std::vector<PlannedStage>& planned, const std::vector<StageSettings>& stages) {
   double start_time_s = 0.0;
+  double rise_end_s = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const bool listing_launch_thrust = planned[i].model.listing_launch_thrust;
     planned[i] = {make_stage_model(stages[i]), start_time_s, stages[i].duration_s, stages[i].intervals};
     planned[i].model.listing_launch_thrust = listing_launch_thrust;
+    if (stages[i].attitude) rise_end_s = std::min(rise_end_s, start_time_s);
+    if (stages[i].tilt) rise_end_s = std::min(rise_end_s, start_time_s + stages[i].tilt->start_s);
     start_time_s += stages[i].duration_s;
   }
+  for (PlannedStage& stage : planned) stage.model.vertical_until_s = rise_end_s - stage.start_time_s;
 }
+
 
 // The same bits: -0 and +0 differ here, NaN equals NaN, so "same" can only mean "flies the same".
 bool same_bits(double a, double b) {
@@ -28,12 +38,21 @@ bool same_bits(double a, double b) {
   return x == y;
 }
 
+bool same_nodes(const std::vector<AttitudeNode>& a, const std::vector<AttitudeNode>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same_bits(a[i].time_s, b[i].time_s) || !same_bits(a[i].angle_rad, b[i].angle_rad)) return false;
+  return true;
+}
+
 bool same_model(const StageModel& a, const StageModel& b) {
   return same_bits(a.initial_mass_kg, b.initial_mass_kg) && same_bits(a.mass_flow_kg_s, b.mass_flow_kg_s) &&
          same_bits(a.vacuum_thrust_n, b.vacuum_thrust_n) && same_bits(a.thrust_ratio, b.thrust_ratio) &&
          same_bits(a.reference_area_m2, b.reference_area_m2) && a.has_tilt == b.has_tilt &&
          same_bits(a.tilt.amplitude_rad_s, b.tilt.amplitude_rad_s) && same_bits(a.tilt.start_s, b.tilt.start_s) &&
-         same_bits(a.tilt.duration_s, b.tilt.duration_s) && a.listing_launch_thrust == b.listing_launch_thrust;
+         same_bits(a.tilt.duration_s, b.tilt.duration_s) && a.listing_launch_thrust == b.listing_launch_thrust &&
+         a.has_attitude == b.has_attitude && same_nodes(a.attitude.pitch, b.attitude.pitch) &&
+         same_nodes(a.attitude.heading, b.attitude.heading) && same_bits(a.vertical_until_s, b.vertical_until_s);
 }
 
 }  // namespace
@@ -50,6 +69,12 @@ FlightPlan make_flight_plan(const MissionSettings& mission, const std::vector<St
   FlightPlan plan = make_flight_plan(mission.environment, stages);
   plan.integrator = mission.integrator;
   plan.pitch_over = mission.launch.pitch_over;
+  plan.model = mission.flight.model;
+  if (plan.model == FlightModel::rotating_earth && mission.launch_site) {
+    const LaunchSiteSettings& site = *mission.launch_site;
+    plan.frame = launch_frame(site.latitude_rad, site.longitude_rad, site.azimuths_rad.front(),
+                              mission.environment.earth_radius_m);
+  }
   // The report's mesh in the report's atmosphere keeps the listing's launch thrust, which is
   // what reproduces Appendix D; everything else takes its limit (physics/forces.h,
   // StageModel::listing_launch_thrust). In another atmosphere T_vac / x is not the thrust at

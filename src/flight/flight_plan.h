@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "physics/forces.h"
+#include "physics/rotating_earth.h"
 #include "settings/mission_settings.h"
 
 namespace ascent {
@@ -19,6 +20,8 @@ struct PlannedStage {
 };
 
 struct FlightPlan {
+  FlightModel model = FlightModel::planar;
+  LaunchFrame frame;  // rotating_earth: the pad and the launch plane
   EnvironmentSettings environment;
   IntegratorSettings integrator;             // default: the report's RK4 mesh
   std::optional<PitchOverSettings> pitch_over;  // launch.pitch_over

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 
+#include "flight/flight_model.h"
 #include "flight/flight_outcome.h"
 #include "flight/flight_plan.h"
 #include "flight/fly_on_mesh.h"
@@ -30,6 +31,47 @@ FlightOutcome fly_stages(const FlightPlan& plan, std::size_t first, std::size_t 
   if (plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events)
     return fly_on_mesh(plan, first, last, start, observe, end);
   return fly_with_events(plan, first, last, start, observe, end);
+}
+
+// Where a flight starts, in either model: at launch, or a state stored at a stage's start (the
+// solver's STORE). The 3-D launch state depends on the plan (the pad, the Earth's rate), so "at
+// launch" is said, not written out.
+struct FlightStart {
+  bool at_launch = true;
+  State state = launch_state();  // planar
+  EciState eci;                  // rotating_earth
+
+  static FlightStart stored(const FlightOutcome& outcome) { return {false, outcome.state, outcome.eci}; }
+};
+
+// The plan's model flown from `start`: the planar State or the 3-D EciState (or, with `budget`,
+// their BudgetedState forms; `end` receives the budget at the end). The observer is called with
+// the state type flown, so it is a generic callable.
+template <class Observer>
+FlightOutcome fly_model(const FlightPlan& plan, std::size_t first, std::size_t last, const FlightStart& start,
+                        Observer&& observe) {
+  if (plan.model == FlightModel::rotating_earth) {
+    const EciState x = start.at_launch ? eci_launch_state(plan.environment, plan.frame) : start.eci;
+    return fly_stages(plan, first, last, x, observe);
+  }
+  return fly_stages(plan, first, last, start.at_launch ? launch_state() : start.state, observe);
+}
+
+template <class Observer>
+FlightOutcome fly_model_with_budget(const FlightPlan& plan, std::size_t first, std::size_t last,
+                                    const FlightStart& start, Observer&& observe, LossIntegrals& losses) {
+  if (plan.model == FlightModel::rotating_earth) {
+    BudgetedEciState end;
+    const EciState x = start.at_launch ? eci_launch_state(plan.environment, plan.frame) : start.eci;
+    const FlightOutcome outcome = fly_stages(plan, first, last, BudgetedEciState{x, {}}, observe, &end);
+    losses = end.losses;
+    return outcome;
+  }
+  BudgetedState end;
+  const FlightOutcome outcome =
+      fly_stages(plan, first, last, BudgetedState{start.at_launch ? launch_state() : start.state, {}}, observe, &end);
+  losses = end.losses;
+  return outcome;
 }
 
 }  // namespace ascent

@@ -33,8 +33,9 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
     const double h = stage.duration_s / stage.intervals;
     outcome.stage_index = i;
     outcome.time_s = stage.start_time_s;
+    end_vertical_rise_if_due(stage.model, 0.0, x);
     observe(i, 0.0, stage.start_time_s, x);
-    if (pitch_over_if_due(plan.pitch_over, stage.start_time_s, x)) observe(i, 0.0, stage.start_time_s, x);
+    if (pitch_over_if_due(plan, stage.start_time_s, x)) observe(i, 0.0, stage.start_time_s, x);
 
     // Mass is a known function of time: if it runs out within the stage, say when.
     const double end_mass_kg = stage.model.initial_mass_kg - stage.model.mass_flow_kg_s * stage.duration_s;
@@ -42,7 +43,7 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
 
     auto rhs = [&](double t, const X& s) {
       ++evaluations;
-      return flight_derivative(stage.model, plan.environment, t, s);
+      return flight_derivative(plan, stage.model, t, s);
     };
     for (int j = 0; j < stage.intervals; ++j) {
       const double t = j * h;
@@ -51,41 +52,46 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
       if (t_next >= burnout_s && end_mass_kg <= 0.0) {
         outcome.termination = Termination::mass_exhausted;
         outcome.time_s = stage.start_time_s + burnout_s;
-        outcome.state = flight_state(x);
+        outcome.state = flight_view(plan, x);
+        outcome.eci = eci_or_none(x);
         return outcome;
       }
       X next = rk4_step(rhs, t, x, h);
       outcome.counts.rhs_evaluations = evaluations;
-      if (!is_finite(flight_state(next))) {
+      if (!flight_finite(next)) {
         outcome.termination = Termination::non_finite_state;
         outcome.time_s = stage.start_time_s + t_next;
-        outcome.state = flight_state(x);
+        outcome.state = flight_view(plan, x);
+        outcome.eci = eci_or_none(x);
         return outcome;
       }
-      if (past_apex(flight_state(next)) || flight_state(next).altitude_m < 0.0) {
+      if (past_apex(flight_view(plan, next)) || flight_view(plan, next).altitude_m < 0.0) {
         // The step ended past the apex or below the ground: redo it landing on the crossing.
-        if (stops.events.empty()) add_stopping_events(stops);
+        if (stops.events.empty()) add_stopping_events(plan, stops);
         const auto observe_apex = [&](double at, const X& s) { observe(i, at, stage.start_time_s + at, s); };
-        const MeshLanding<X> landing = land_on_mesh_step(rhs, t, x, t_next, stops.events, stops.apex, observe_apex);
+        const MeshLanding<X> landing = land_on_mesh_step(plan, rhs, t, x, t_next, stops.events, stops.apex, observe_apex);
         outcome.counts.rhs_evaluations = evaluations;
         outcome.counts.events += landing.events;
         if (landing.termination != Termination::ok) {
           outcome.termination = landing.termination;
           outcome.time_s = stage.start_time_s + landing.t;
-          outcome.state = flight_state(landing.x);
+          outcome.state = flight_view(plan, landing.x);
+          outcome.eci = eci_or_none(landing.x);
           return outcome;
         }
         next = landing.x;
       }
       x = next;
+      end_vertical_rise_if_due(stage.model, t_next, x);
       ++outcome.counts.steps;
       observe(i, t_next, stage.start_time_s + t_next, x);
-      if (pitch_over_if_due(plan.pitch_over, stage.start_time_s + t_next, x))
+      if (pitch_over_if_due(plan, stage.start_time_s + t_next, x))
         observe(i, t_next, stage.start_time_s + t_next, x);
     }
     outcome.time_s = stage.start_time_s + stage.duration_s;
   }
-  outcome.state = flight_state(x);
+  outcome.state = flight_view(plan, x);
+        outcome.eci = eci_or_none(x);
   if (end != nullptr) *end = x;
   return outcome;
 }

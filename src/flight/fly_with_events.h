@@ -47,6 +47,12 @@ struct StateComponents<BudgetedState> {
   static double get(const BudgetedState& x, std::size_t i) { return StateComponents<State>::get(x.state, i); }
 };
 
+template <>
+struct StateComponents<BudgetedEciState> {
+  static constexpr std::size_t size = StateComponents<EciState>::size;
+  static double get(const BudgetedEciState& x, std::size_t i) { return StateComponents<EciState>::get(x.state, i); }
+};
+
 inline Dopri5Settings dopri5_settings(const IntegratorSettings& integrator) {
   Dopri5Settings s;
   s.relative_tolerance = integrator.tolerance;
@@ -71,11 +77,12 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
     outcome.counts.rejected_steps = dopri5.stats().rejected_steps;
     outcome.counts.events = dopri5.stats().events_located + rk4.stats().events_located;
   };
-  const auto fail = [&](Termination termination, double time_s, const State& state) {
+  const auto fail = [&](Termination termination, double time_s, const X& at) {
     count();
     outcome.termination = termination;
     outcome.time_s = time_s;
-    outcome.state = state;
+    outcome.state = flight_view(plan, at);
+    outcome.eci = eci_or_none(at);
     return outcome;
   };
 
@@ -85,8 +92,9 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
     const double h = stage.duration_s / stage.intervals;
     outcome.stage_index = i;
     outcome.time_s = t0;
+    end_vertical_rise_if_due(stage.model, 0.0, x);
     observe(i, 0.0, t0, x);
-    if (pitch_over_if_due(plan.pitch_over, t0, x)) observe(i, 0.0, t0, x);
+    if (pitch_over_if_due(plan, t0, x)) observe(i, 0.0, t0, x);
 
     // Mass runs out within the stage: fly to the last mesh point before it, as the RK4 mesh does.
     const double end_mass_kg = stage.model.initial_mass_kg - stage.model.mass_flow_kg_s * stage.duration_s;
@@ -99,16 +107,17 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
       stop_s = j * h;
     }
 
-    const bool pending = pitch_over_pending(plan.pitch_over, flight_state(x));
+    const bool pending = pitch_over_pending(plan, x);
     const FlightEventList<X> list = flight_events<X>(plan, pending);
+    const double rise_cut = stage.model.vertical_until_s;
     const std::vector<double> cuts = stage_breakpoints(plan, i, stop_s, pending);
     const double pitch_cut = pending && plan.pitch_over->time_s ? *plan.pitch_over->time_s - t0 : -1.0;
     auto rhs = [&](double t, const X& s) {
       ++evaluations;
-      return flight_derivative(stage.model, plan.environment, t, s);
+      return flight_derivative(plan, stage.model, t, s);
     };
     auto report = [&](double t, const X& s) {
-      if (t < stage.duration_s) observe(i, t, t0 + t, shown_turned(s));
+      if (t < stage.duration_s) observe(i, t, t0 + t, shown_turned(plan, s));
     };
     auto on_step = [&](const Dopri5Step<X>& s) {
       if (!on_grid) return report(s.t_end, s.x_end);
@@ -117,10 +126,10 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
         const double t = k * spacing - t0;
         if (t <= s.t_begin) continue;
         if (t > s.t_end || t >= stage.duration_s) break;
-        observe(i, t, k * spacing, shown_turned(t == s.t_end ? s.x_end : s.dense(t)));
+        observe(i, t, k * spacing, shown_turned(plan, t == s.t_end ? s.x_end : s.dense(t)));
       }
     };
-    const auto finite = [](const X& s) { return is_finite(flight_state(s)); };
+    const auto finite = [](const X& s) { return flight_finite(s); };
 
     double t = 0.0;
     dopri5.settings().initial_step = 0.0;  // a fresh estimate at every stage's start (see above)
@@ -131,9 +140,9 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
         if (adaptive) {
           const Dopri5Result<X> r = dopri5.integrate(rhs, t, x, cut, on_step, list.events);
           dopri5.settings().initial_step = r.next_step;
-          if (r.status == Dopri5Status::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, flight_state(r.x));
+          if (r.status == Dopri5Status::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, r.x);
           if (r.status == Dopri5Status::step_size_underflow || r.status == Dopri5Status::too_many_steps)
-            return fail(Termination::integration_failed, t0 + r.t, flight_state(r.x));
+            return fail(Termination::integration_failed, t0 + r.t, r.x);
           t = r.t;
           x = r.x;
           stopped = r.status == Dopri5Status::stopped_at_event;
@@ -146,7 +155,7 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
           double target = j < stage.intervals ? j * h : stage.duration_s;
           if (target >= cut - 1e-9 * h) target = cut;
           const Rk4EventResult<X> r = rk4.step(rhs, t, x, target, report, list.events, finite);
-          if (r.status == Rk4EventStatus::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, flight_state(r.x));
+          if (r.status == Rk4EventStatus::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, r.x);
           t = r.t;
           x = r.x;
           stopped = r.status == Rk4EventStatus::stopped_at_event;
@@ -154,26 +163,28 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
         }
         if (!stopped) continue;
         for (const EventHit& hit : hits)
-          if (hit.time == t && hit.index == list.ground_impact) return fail(Termination::ground_impact, t0 + t, flight_state(x));
+          if (hit.time == t && hit.index == list.ground_impact) return fail(Termination::ground_impact, t0 + t, x);
         for (const EventHit& hit : hits)
           if (hit.time == t && hit.index == list.apex) turn_at_apex(x);
         for (const EventHit& hit : hits)
-          if (hit.time == t && hit.index == list.pitch_over && pitch_over_if_due(plan.pitch_over, t0 + t, x) && !on_grid)
+          if (hit.time == t && hit.index == list.pitch_over && pitch_over_if_due(plan, t0 + t, x) && !on_grid)
             observe(i, t, t0 + t, x);
       }
-      if (cut == pitch_cut && pitch_over_pending(plan.pitch_over, flight_state(x))) {
-        pitch_over(x, *plan.pitch_over);
+      if (cut == rise_cut) end_vertical_rise_if_due(stage.model, t, x);
+      if (cut == pitch_cut && pitch_over_pending(plan, x)) {
+        pitch_over(plan, x);
         if (!on_grid) observe(i, t, t0 + t, x);
       }
       // Impact the event could not see: an altitude that went below 0 before it ever was above.
-      if (flight_state(x).altitude_m < 0.0) return fail(Termination::ground_impact, t0 + t, flight_state(x));
+      if (flight_view(plan, x).altitude_m < 0.0) return fail(Termination::ground_impact, t0 + t, x);
     }
-    if (exhausted) return fail(Termination::mass_exhausted, t0 + burnout_s, flight_state(x));
+    if (exhausted) return fail(Termination::mass_exhausted, t0 + burnout_s, x);
     observe(i, stage.duration_s, t0 + stage.duration_s, x);
     outcome.time_s = t0 + stage.duration_s;
   }
   count();
-  outcome.state = flight_state(x);
+  outcome.state = flight_view(plan, x);
+  outcome.eci = eci_or_none(x);
   if (end != nullptr) *end = x;
   return outcome;
 }

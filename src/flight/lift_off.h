@@ -9,6 +9,9 @@
 #include <cstddef>
 
 #include "flight/flight_outcome.h"
+#include <cmath>
+
+#include "flight/flight_model.h"
 #include "flight/flight_plan.h"
 #include "physics/loss_budget.h"
 
@@ -16,9 +19,19 @@ namespace ascent {
 
 template <class X>
 bool fails_to_lift_off(const FlightPlan& plan, std::size_t first, const X& start) {
-  const State& at = flight_state(start);
-  if (!(at.speed_m_s == 0.0 && at.altitude_m == 0.0)) return false;  // not at rest on the ground
-  return !(flight_state(flight_derivative(plan.stages[first].model, plan.environment, 0.0, start)).speed_m_s > 0.0);
+  const State at = flight_view(plan, start);
+  // On the ground: exactly 0 in the planar model; the 3-D pad is at |r0| = R to rounding.
+  const bool on_ground = eci(start) != nullptr ? std::fabs(at.altitude_m) <= 1e-6 : at.altitude_m == 0.0;
+  if (!(at.speed_m_s == 0.0 && on_ground)) return false;  // not at rest on the ground
+  const X d = flight_derivative(plan, plan.stages[first].model, 0.0, start);
+  if (const EciState* s = eci(start)) {
+    // At rest in the turning frame the Coriolis term is 0: what lifts is the radial part of the
+    // acceleration less the centrifugal one.
+    const Vec3 omega = earth_rate(plan.environment);
+    const Vec3 relative = eci(d)->velocity_m_s - cross(omega, cross(omega, s->position_m));
+    return !(dot(relative, unit(s->position_m)) > 0.0);
+  }
+  return !(flight_view(plan, d).speed_m_s > 0.0);
 }
 
 // The outcome of such a flight: stopped at the start of stage `first`, before any step.
@@ -28,7 +41,8 @@ FlightOutcome no_lift_off(const FlightPlan& plan, std::size_t first, const X& st
   outcome.termination = Termination::no_lift_off;
   outcome.stage_index = first;
   outcome.time_s = plan.stages[first].start_time_s;
-  outcome.state = flight_state(start);
+  outcome.state = flight_view(plan, start);
+  outcome.eci = eci_or_none(start);
   return outcome;
 }
 

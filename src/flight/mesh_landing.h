@@ -12,6 +12,8 @@
 
 #include "base/termination.h"
 #include "flight/apex.h"
+#include "flight/flight_model.h"
+#include "flight/flight_plan.h"
 #include "integrate/event_location.h"
 #include "integrate/rk4_events.h"
 #include "physics/loss_budget.h"
@@ -32,13 +34,13 @@ struct MeshLanding {
 // Redoes the mesh step from (t, x) to t_next with `events` (the stopping events, `apex` the
 // index of the apex among them). observe(t, x) sees the apex, turned.
 template <class X, class System, class Observer>
-MeshLanding<X> land_on_mesh_step(const System& rhs, double t, const X& x, double t_next,
+MeshLanding<X> land_on_mesh_step(const FlightPlan& plan, const System& rhs, double t, const X& x, double t_next,
                                  const std::vector<Event<X>>& events, std::size_t apex, Observer&& observe) {
   Rk4EventStepper stepper;
   MeshLanding<X> out;
   out.t = t;
   out.x = x;
-  const auto finite = [](const X& s) { return is_finite(flight_state(s)); };
+  const auto finite = [](const X& s) { return flight_finite(s); };
   const auto quiet = [](double, const X&) {};
   while (out.t < t_next) {
     const Rk4EventResult<X> r = stepper.step(rhs, out.t, out.x, t_next, quiet, events, finite);
@@ -66,8 +68,8 @@ MeshLanding<X> land_on_mesh_step(const System& rhs, double t, const X& x, double
   }
   // What the events could not see, as their sides start at 0 on the ground and at rest: a step
   // from such a point that ends below the ground, or reversed.
-  if (flight_state(out.x).altitude_m < 0.0) out.termination = Termination::ground_impact;
-  else if (past_apex(flight_state(out.x))) turn_at_apex(out.x);
+  if (flight_view(plan, out.x).altitude_m < 0.0) out.termination = Termination::ground_impact;
+  else if (past_apex(flight_view(plan, out.x))) turn_at_apex(out.x);
   return out;
 }
 

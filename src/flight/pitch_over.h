@@ -14,7 +14,10 @@
 #include <cmath>
 #include <optional>
 
-#include "physics/loss_budget.h"
+#include <type_traits>
+
+#include "flight/flight_model.h"
+#include "flight/flight_plan.h"
 #include "physics/state.h"
 #include "settings/mission_settings.h"
 
@@ -22,9 +25,17 @@ namespace ascent {
 
 inline bool in_vertical_rise(const State& s) { return s.flight_path_angle_rad == launch_state().flight_path_angle_rad; }
 
+// In the 3-D model the rise is the state's flag (physics/eci_state.h), which the kick clears.
+template <class X>
+bool in_vertical_rise(const FlightPlan& plan, const X& x) {
+  if (const EciState* s = eci(x)) return s->rising();
+  return in_vertical_rise(flight_view(plan, x));
+}
+
 // Whether the pitch-over is still to come at this state.
-inline bool pitch_over_pending(const std::optional<PitchOverSettings>& pitch_over, const State& s) {
-  return pitch_over.has_value() && in_vertical_rise(s);
+template <class X>
+bool pitch_over_pending(const FlightPlan& plan, const X& x) {
+  return plan.pitch_over.has_value() && in_vertical_rise(plan, x);
 }
 
 // Whether a pending pitch-over is due at (time from launch, state): its time reached, or its
@@ -34,15 +45,24 @@ inline bool pitch_over_due(const PitchOverSettings& pitch_over, double time_s, c
   return s.altitude_m >= *pitch_over.altitude_m;
 }
 
-// The kick itself: psi set to the given angle, nothing else touched.
-inline void pitch_over(State& s, const PitchOverSettings& p) { s.flight_path_angle_rad = p.flight_path_angle_rad; }
-inline void pitch_over(BudgetedState& x, const PitchOverSettings& p) { pitch_over(x.state, p); }
+// The kick itself: psi set to the given angle, nothing else touched; in 3-D, v_rel turned within
+// the launch plane (physics/rotating_earth.h).
+template <class X>
+void pitch_over(const FlightPlan& plan, X& x) {
+  if constexpr (std::is_same_v<X, State>) {
+    x.flight_path_angle_rad = plan.pitch_over->flight_path_angle_rad;
+  } else if constexpr (std::is_same_v<X, BudgetedState>) {
+    x.state.flight_path_angle_rad = plan.pitch_over->flight_path_angle_rad;
+  } else {
+    eci_pitch_over(plan.environment, plan.frame, plan.pitch_over->flight_path_angle_rad, *eci(x));
+  }
+}
 
 // Applies the pitch-over if it is pending and due; true if it did.
 template <class X>
-bool pitch_over_if_due(const std::optional<PitchOverSettings>& p, double time_s, X& x) {
-  if (!pitch_over_pending(p, flight_state(x)) || !pitch_over_due(*p, time_s, flight_state(x))) return false;
-  pitch_over(x, *p);
+bool pitch_over_if_due(const FlightPlan& plan, double time_s, X& x) {
+  if (!pitch_over_pending(plan, x) || !pitch_over_due(*plan.pitch_over, time_s, flight_view(plan, x))) return false;
+  pitch_over(plan, x);
   return true;
 }
 

@@ -18,6 +18,8 @@ StageModel make_stage_model(const StageSettings& stage) {
   model.reference_area_m2 = M_PI * stage.diameter_m * stage.diameter_m / 4.0;
   model.has_tilt = stage.tilt.has_value();
   if (stage.tilt) model.tilt = *stage.tilt;
+  model.has_attitude = stage.attitude.has_value();
+  if (stage.attitude) model.attitude = *stage.attitude;
   return model;
 }
 

@@ -2,6 +2,8 @@
 // MASS and FORCES together, as a pure function of the stage, the environment, time and state.
 #pragma once
 
+#include <limits>
+
 #include "physics/state.h"
 #include "settings/mission_settings.h"
 
@@ -16,6 +18,12 @@ struct StageModel {
   double reference_area_m2 = 0.0;  // S = pi d^2 / 4
   bool has_tilt = false;
   TiltSettings tilt;
+  // The 3-D model's steering (physics/rotating_earth.h); the planar model reads neither.
+  bool has_attitude = false;
+  AttitudeSettings attitude;
+  // Stage time up to which the vertical rise may hold (the flight's first tilt window or attitude
+  // stage begins there; +inf: never in this stage), set by the flight plan.
+  double vertical_until_s = std::numeric_limits<double>::infinity();
   // The thrust at v = 0 exactly (the launch branch). true: the listing's sea-level thrust
   // T_vac / x, what the report's fixed mesh flies in the report's atmosphere. false: Eq. (6) at the launch altitude's
   // pressure, the limit of the thrust as v -> 0+, so the right-hand side has no jump at lift-off

@@ -19,4 +19,24 @@ BudgetedState flight_derivative(const StageModel& stage, const EnvironmentSettin
   return d;
 }
 
+BudgetedEciState eci_budget_derivative(const StageModel& stage, const EnvironmentSettings& environment,
+                                       const LaunchFrame& frame, double t, const BudgetedEciState& x) {
+  const EciForceSample f = eci_forces(stage, environment, frame, t, x.state, rises_vertically(stage, t, x.state));
+  BudgetedEciState d;
+  d.state = eci_state_derivative(environment, x.state, f);
+  d.losses.ideal_m_s = stage.vacuum_thrust_n / f.mass_kg;
+  d.losses.steering_m_s = f.thrust_n * (1.0 - std::cos(f.alpha_rad)) / f.mass_kg;
+  d.losses.back_pressure_m_s = (stage.vacuum_thrust_n - f.thrust_n) / f.mass_kg;
+  d.losses.drag_m_s = f.drag_n / f.mass_kg;
+  const Vec3 v_rel = air_velocity(environment, x.state);
+  const double speed = norm(v_rel);
+  // At rest on the pad the flow has no direction: the losses are taken along the thrust axis,
+  // the direction the air-relative speed starts to grow in.
+  const Vec3 along = speed > 0.0 ? v_rel / speed : f.body_axis;
+  const Vec3 omega = earth_rate(environment);
+  d.losses.gravity_m_s = -dot(along, gravity_m_s2(environment, x.state.position_m));
+  d.losses.rotation_m_s = dot(along, cross(omega, cross(omega, x.state.position_m)));
+  return d;
+}
+
 }  // namespace ascent

@@ -11,6 +11,7 @@
 #include "physics/state.h"
 #include "settings/staging_mass.h"
 #include "solve/flight_failure.h"
+#include "solve/goal_point.h"
 
 namespace ascent {
 namespace {
@@ -39,6 +40,32 @@ TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage
   const double along = row.thrust_n * std::cos(row.alpha_rad) - row.drag_n;
   const double across = row.thrust_n * std::sin(row.alpha_rad) + row.lift_n;
   row.acceleration_g = std::hypot(along, across) / point.mass_kg / kStandardGravity_m_s2;
+  return row;
+}
+
+// The same row of a 3-D flight: the forces of physics/rotating_earth.h, the sensed acceleration
+// their specific force.
+TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
+                             const BudgetedEciState& x) {
+  const StageModel& stage = plan.stages[i].model;
+  const EciForceSample f = eci_forces(stage, plan.environment, plan.frame, stage_time_s, x.state,
+                                      rises_vertically(stage, stage_time_s, x.state));
+  TrajectoryRow row;
+  row.stage_index = i;
+  row.state = point;
+  row.alpha_rad = f.alpha_rad;
+  row.thrust_n = f.thrust_n;
+  row.drag_n = f.drag_n;
+  row.lift_n = f.lift_n;
+  row.mach = f.mach;
+  row.dynamic_pressure_pa = f.dynamic_pressure_pa;
+  row.ideal_delta_v_m_s = x.losses.ideal_m_s;
+  row.gravity_loss_m_s = x.losses.gravity_m_s;
+  row.drag_loss_m_s = x.losses.drag_m_s;
+  row.steering_loss_m_s = x.losses.steering_m_s;
+  row.back_pressure_loss_m_s = x.losses.back_pressure_m_s;
+  row.rotation_loss_m_s = x.losses.rotation_m_s;
+  row.acceleration_g = norm(f.specific_force) / kStandardGravity_m_s2;
   return row;
 }
 
@@ -86,16 +113,23 @@ void fly_final_states(const MissionSettings& mission, const std::vector<StageSet
   }
   const FlightPlan plan = make_flight_plan(mission, stages);
   std::vector<StateRecord> stage_ends(stages.size());
-  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const State& x) {
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
     stage_ends[i] = state_record(plan, i, stage_time_s, time_s, x);
   };
-  const FlightOutcome outcome = fly_stages(plan, 0, stages.size() - 1, launch_state(), observe);
+  const FlightOutcome outcome = fly_model(plan, 0, stages.size() - 1, FlightStart{}, observe);
   if (outcome.termination != Termination::ok) {
     fail_flight(summary, mission, outcome, "");
     return;
   }
   for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, stage_ends[i]});
   summary.final = stage_ends.back();
+}
+
+// The 3-D model's orbit at every stage end, from its flown inertial state.
+void add_stage_orbits(const MissionSettings& mission, Summary& summary) {
+  if (mission.flight.model != FlightModel::rotating_earth || !mission.launch_site) return;
+  for (StageEnd& end : summary.stages)
+    end.orbit = flown_injection(mission.environment, end.end, mission.launch_site->azimuths_rad.front());
 }
 
 }  // namespace
@@ -105,6 +139,7 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   if (!observers.final_flight_details) {
     fly_final_states(mission, stages, flights, summary);
     summary.injections = launch_site_injections(mission, summary);
+    add_stage_orbits(mission, summary);
     return;
   }
   const FlightPlan plan = make_flight_plan(mission, stages);
@@ -112,7 +147,7 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   std::vector<StateRecord> stage_ends(stages.size());
   FlightEvents events;
   AngleOfAttackWatch fit_range;
-  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const BudgetedState& x) {
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
     const StateRecord point = state_record(plan, i, stage_time_s, time_s, x.state);
     stage_ends[i] = point;
     const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x);
@@ -121,8 +156,8 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
                       row.drag_n != 0.0 || row.lift_n != 0.0);
     if (observers.on_trajectory) observers.on_trajectory(row);
   };
-  BudgetedState end;
-  const FlightOutcome outcome = fly_stages(plan, 0, last, BudgetedState{launch_state(), {}}, observe, &end);
+  LossIntegrals losses;
+  const FlightOutcome outcome = fly_model_with_budget(plan, 0, last, FlightStart{}, observe, losses);
   summary.angle_of_attack_warnings = fit_range.warnings();
   if (outcome.termination != Termination::ok) {
     fail_flight(summary, mission, outcome, "");
@@ -130,9 +165,11 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   }
   for (std::size_t i = 0; i <= last; ++i) summary.stages.push_back({stages[i].id, stage_ends[i]});
   summary.final = stage_ends[last];
-  summary.budget = loss_budget(stages, end.losses);
+  summary.budget = loss_budget(stages, losses);
+  if (mission.flight.model == FlightModel::rotating_earth) summary.budget->rotation_m_s = losses.rotation_m_s;
   summary.events = events;
   summary.injections = launch_site_injections(mission, summary);
+  add_stage_orbits(mission, summary);
 }
 
 }  // namespace ascent

@@ -20,6 +20,7 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
   if (mission.capability) return solve_payload_capability(mission, observers);
   Summary summary;
   summary.mission = mission.name;
+  summary.flight_model = mission.flight.model;
   std::vector<StageSettings> stages = mission.stages;
 
   StoredState stored;
@@ -29,12 +30,12 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
     std::size_t first = target.vary.front().parameter.stage_index;  // the first stage its values affect
     for (const TargetVariable& v : target.vary) first = std::min(first, v.parameter.stage_index);
     if (first > stored.stage_index) {
-      const FlightOutcome outcome = flights.fly(stages, stored.stage_index, first - 1, stored.state);
+      const FlightOutcome outcome = flights.fly(stages, stored.stage_index, first - 1, stored.start);
       if (outcome.termination != Termination::ok) {
         fail_flight(summary, mission, outcome, fmt::format(", flying to where target {} starts", k + 1));
         return summary;
       }
-      stored = {first, outcome.state};
+      stored = {first, FlightStart::stored(outcome)};
     }
     TargetTrials trials(mission, k, stages, stored, flights);
     const bool solved = target.method == TargetMethod::secant

@@ -29,6 +29,7 @@ struct TrajectoryRow {
   double drag_loss_m_s = 0.0;      // integral of D / M
   double steering_loss_m_s = 0.0;  // integral of (T / M)(1 - cos alpha)
   double back_pressure_loss_m_s = 0.0;  // integral of (T_vac - T) / M
+  double rotation_loss_m_s = 0.0;  // 3-D: integral of v_rel/|v_rel| . (omega x (omega x r))
   double acceleration_g = 0.0;     // sensed: |thrust + lift + drag| / M over g0 = 9.80665 m/s^2
 };
 

@@ -9,6 +9,7 @@
 #include "loader/field_table.h"
 #include "loader/si_units.h"
 #include "solve/flight_failure.h"
+#include "solve/goal_point.h"
 #include "vehicle/derive_stages.h"
 
 namespace ascent {
@@ -24,6 +25,13 @@ std::string out_of_range_text(const TargetSettings& target, const std::vector<do
   return fmt::format("trial values ({}) are out of range: {}", values_text(target, values), problem);
 }
 
+// A residual of an angle on a circle (raan, argument of perigee, longitude, heading), to
+// (-pi, pi]: 359 deg against a goal of 1 deg misses by -2 deg, not 358.
+double wrapped_angle_rad(double residual) {
+  const double wrapped = std::remainder(residual, 2.0 * M_PI);
+  return wrapped == -M_PI ? M_PI : wrapped;
+}
+
 }  // namespace
 
 TargetTrials::TargetTrials(const MissionSettings& mission, std::size_t target_index,
@@ -32,6 +40,7 @@ TargetTrials::TargetTrials(const MissionSettings& mission, std::size_t target_in
   if (mission.vehicle) vehicle_ = with_motion_durations(*mission.vehicle, stages);
   for (const TargetVariable& v : target_.vary) varied_.push_back(MissionValue::stage(v.parameter, v.start));
   result_.residuals.assign(target_.goals.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const TargetGoal& goal : target_.goals) reads_injection_ = reads_injection_ || loader::goal_spec(goal.kind).reads_injection;
 }
 
 const TrialResult& TargetTrials::fly(const std::vector<double>& values) {
@@ -39,16 +48,16 @@ const TrialResult& TargetTrials::fly(const std::vector<double>& values) {
   result_.failed_flight.reset();
   const std::string problem = set_values(stages_, vehicle_ ? &*vehicle_ : nullptr, varied_, RangeChecks::trial);
   if (!problem.empty()) return fail(Termination::parameter_out_of_range, out_of_range_text(target_, values, problem));
-  const FlightOutcome outcome = flights_.fly(stages_, stored_.stage_index, target_.at_stage_index, stored_.state);
+  const FlightOutcome outcome = flights_.fly(stages_, stored_.stage_index, target_.at_stage_index, stored_.start);
   if (outcome.termination != Termination::ok) {
     result_.failed_flight = outcome;
     return fail(outcome.termination, trial_failure_text(mission_, outcome));
   }
-  GoalPoint point;
-  point.state = {outcome.time_s, outcome.state.speed_m_s, outcome.state.flight_path_angle_rad, outcome.state.altitude_m,
-                 outcome.state.range_m, 0.0};
+  const GoalPoint point = goal_point(mission_, flights_, outcome, reads_injection_);
   for (std::size_t i = 0; i < target_.goals.size(); ++i) {
-    result_.residuals[i] = loader::goal_spec(target_.goals[i].kind).of(point) - target_.goals[i].value;
+    const loader::GoalSpec& goal = loader::goal_spec(target_.goals[i].kind);
+    const double residual = goal.of(point) - target_.goals[i].value;
+    result_.residuals[i] = goal.circular ? wrapped_angle_rad(residual) : residual;
   }
   result_.failure.reset();
   result_.failure_reason.clear();

@@ -26,7 +26,7 @@ namespace ascent {
 // its values affect, flown with every earlier target's converged value in place.
 struct StoredState {
   std::size_t stage_index = 0;
-  State state = launch_state();
+  FlightStart start;  // at launch until a target starts later
 };
 
 // What one trial gave.
@@ -80,6 +80,7 @@ class TargetTrials {
   // burn's duration leaves every other stage's duration where it is.
   std::optional<VehicleSettings> vehicle_;
   std::vector<MissionValue> varied_;  // one per `vary` path, the trial's value in each
+  bool reads_injection_ = false;  // a goal reads the injection: compute it per trial
   TrialResult result_;
   std::vector<Failure> log_;  // one per trial flown
 };

@@ -1,44 +1,75 @@
 #include "solve/trial_flights.h"
 
-#include <cstdint>
-#include <cstring>
+#include <cmath>
 
-#include "flight/fly.h"
+#include "loader/field_table.h"
 
 namespace ascent {
 namespace {
 
-bool is_launch_state(const State& s) {
-  const State launch = launch_state();
-  return std::memcmp(&s, &launch, sizeof s) == 0;  // bit for bit: a -0 start is not the launch
+double mass_at(const FlightPlan& plan, std::size_t stage_index, double stage_time_s) {
+  const StageModel& stage = plan.stages[stage_index].model;
+  return stage.initial_mass_kg - stage.mass_flow_kg_s * stage_time_s;
+}
+
+// Whether a planar target reads an orbit goal: its y1 must then be known to every trial.
+bool keeps_end_altitudes(const MissionSettings& mission) {
+  if (mission.flight.model != FlightModel::planar) return false;
+  for (const TargetSettings& target : mission.targets)
+    for (const TargetGoal& goal : target.goals)
+      if (loader::goal_spec(goal.kind).reads_injection) return true;
+  return false;
 }
 
 }  // namespace
 
 StateRecord state_record(const FlightPlan& plan, std::size_t stage_index, double stage_time_s, double time_s,
                          const State& state) {
-  const StageModel& stage = plan.stages[stage_index].model;
-  return {time_s,         state.speed_m_s, state.flight_path_angle_rad, state.altitude_m, state.range_m,
-          stage.initial_mass_kg - stage.mass_flow_kg_s * stage_time_s};
+  StateRecord record;
+  record.time_s = time_s;
+  record.speed_m_s = state.speed_m_s;
+  record.flight_path_angle_rad = state.flight_path_angle_rad;
+  record.altitude_m = state.altitude_m;
+  record.range_m = state.range_m;
+  record.mass_kg = mass_at(plan, stage_index, stage_time_s);
+  return record;
+}
+
+StateRecord state_record(const FlightPlan& plan, std::size_t stage_index, double stage_time_s, double time_s,
+                         const EciState& state) {
+  StateRecord record;
+  record.time_s = time_s;
+  record.mass_kg = mass_at(plan, stage_index, stage_time_s);
+  fill_eci_record(plan.environment, plan.frame, time_s, state, record);
+  return record;
+}
+
+StateRecord end_record(const FlightPlan& plan, const FlightOutcome& outcome) {
+  const PlannedStage& stage = plan.stages[outcome.stage_index];
+  const double stage_time_s = outcome.time_s - stage.start_time_s;
+  if (plan.model == FlightModel::rotating_earth)
+    return state_record(plan, outcome.stage_index, stage_time_s, outcome.time_s, outcome.eci);
+  return state_record(plan, outcome.stage_index, stage_time_s, outcome.time_s, outcome.state);
 }
 
 TrialFlights::TrialFlights(const MissionSettings& mission, const std::vector<StageSettings>& stages)
     : plan_(make_flight_plan(mission, stages)), stage_ends_(stages.size()) {
   stage_ends_of_.reserve(stages.size());
+  if (keeps_end_altitudes(mission)) end_altitudes_m_.assign(stages.size(), std::nan(""));
 }
 
 FlightOutcome TrialFlights::fly(const std::vector<StageSettings>& stages, std::size_t first, std::size_t last,
-                                const State& start) {
+                                const FlightStart& start) {
   rewrite_stages(plan_, stages);
   stage_ends_of_.clear();
-  if (!(first == 0 && last + 1 == stages.size() && is_launch_state(start))) {
-    return fly_stages(plan_, first, last, start, NoFlightObserver{});
-  }
-  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const State& x) {
-    stage_ends_[i] = state_record(plan_, i, stage_time_s, time_s, x);
+  const bool from_launch = first == 0 && last + 1 == stages.size() && start.at_launch;
+  if (!from_launch && end_altitudes_m_.empty()) return fly_model(plan_, first, last, start, NoFlightObserver{});
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
+    if (!end_altitudes_m_.empty()) end_altitudes_m_[i] = flight_view(plan_, x).altitude_m;
+    if (from_launch) stage_ends_[i] = state_record(plan_, i, stage_time_s, time_s, x);
   };
-  const FlightOutcome outcome = fly_stages(plan_, first, last, start, observe);
-  if (outcome.termination == Termination::ok) stage_ends_of_ = plan_.stages;  // assignment: no allocation after the first
+  const FlightOutcome outcome = fly_model(plan_, first, last, start, observe);
+  if (from_launch && outcome.termination == Termination::ok) stage_ends_of_ = plan_.stages;  // no allocation after the first
   return outcome;
 }
 

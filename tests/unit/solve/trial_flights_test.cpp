@@ -75,7 +75,7 @@ TEST(TrialFlights, ATrialFlownWithARewrittenPlanEqualsOneWithAFreshPlan) {
   std::vector<StageSettings> stages = m.stages;
   for (double amplitude : {-0.001, -0.005, -8.0677e-3}) {
     stages[0].tilt->amplitude_rad_s = amplitude;
-    const FlightOutcome trial = flights.fly(stages, 0, 2, launch_state());
+    const FlightOutcome trial = flights.fly(stages, 0, 2, FlightStart{});
     const FlightOutcome fresh = fly_stages(make_flight_plan(m, stages), 0, 2, launch_state(), NoFlightObserver{});
     ASSERT_EQ(trial.termination, Termination::ok);
     EXPECT_EQ(trial.state.flight_path_angle_rad, fresh.state.flight_path_angle_rad);
@@ -89,7 +89,7 @@ TEST(TrialFlights, TheFinalFlightTakesTheLastTrialWhenItWasThatFlight) {
   TrialFlights flights(m, m.stages);
   std::vector<StageSettings> stages = m.stages;
   stages[0].tilt->amplitude_rad_s = -0.005;
-  ASSERT_EQ(flights.fly(stages, 0, stages.size() - 1, launch_state()).termination, Termination::ok);
+  ASSERT_EQ(flights.fly(stages, 0, stages.size() - 1, FlightStart{}).termination, Termination::ok);
   const std::vector<StateRecord>* kept = flights.stage_ends_from_launch(stages);
   ASSERT_NE(kept, nullptr);
   const std::vector<StateRecord> flown = stage_ends_by_a_fresh_plan(m, stages);
@@ -101,22 +101,22 @@ TEST(TrialFlights, TheFinalFlightIsFlownAgainWhenTheLastTrialWasAnother) {
   const MissionSettings m = run1();
   TrialFlights flights(m, m.stages);
   std::vector<StageSettings> stages = m.stages;
-  ASSERT_EQ(flights.fly(stages, 0, stages.size() - 1, launch_state()).termination, Termination::ok);
+  ASSERT_EQ(flights.fly(stages, 0, stages.size() - 1, FlightStart{}).termination, Termination::ok);
 
   std::vector<StageSettings> other = stages;
   other[0].tilt->amplitude_rad_s = std::nextafter(other[0].tilt->amplitude_rad_s, 0.0);  // one ulp
   EXPECT_EQ(flights.stage_ends_from_launch(other), nullptr) << "a different value";
 
-  ASSERT_EQ(flights.fly(stages, 0, stages.size() - 2, launch_state()).termination, Termination::ok);
+  ASSERT_EQ(flights.fly(stages, 0, stages.size() - 2, FlightStart{}).termination, Termination::ok);
   EXPECT_EQ(flights.stage_ends_from_launch(stages), nullptr) << "a trial that stopped short of the last stage";
 
-  const FlightOutcome to_stage_1 = flights.fly(stages, 0, 0, launch_state());
-  ASSERT_EQ(flights.fly(stages, 1, stages.size() - 1, to_stage_1.state).termination, Termination::ok);
+  const FlightOutcome to_stage_1 = flights.fly(stages, 0, 0, FlightStart{});
+  ASSERT_EQ(flights.fly(stages, 1, stages.size() - 1, FlightStart::stored(to_stage_1)).termination, Termination::ok);
   EXPECT_EQ(flights.stage_ends_from_launch(stages), nullptr) << "a trial from a stored state";
 
   std::vector<StageSettings> falls = stages;
   falls[0].tilt->amplitude_rad_s = -0.2;  // pitches over into the ground
-  ASSERT_NE(flights.fly(falls, 0, falls.size() - 1, launch_state()).termination, Termination::ok);
+  ASSERT_NE(flights.fly(falls, 0, falls.size() - 1, FlightStart{}).termination, Termination::ok);
   EXPECT_EQ(flights.stage_ends_from_launch(falls), nullptr) << "a failed trial";
 }
 
