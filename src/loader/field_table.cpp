@@ -553,6 +553,14 @@ const BlockSpec& launch_block() {
 }
 
 // goal_tolerance for several goals: one per goal key, each of that goal's kind.
+// "1e-06 rad": a goal's default tolerance in its kind's first unit (a number alone for the
+// dimensionless eccentricity, which has none).
+std::string tolerance_words_of(const GoalSpec& g) {
+  const auto& units_of_kind = units::info(g.unit).units;
+  if (units_of_kind.empty()) return fmt::format("{}", g.default_tolerance);
+  return fmt::format("{} {}", g.default_tolerance, units_of_kind.front().name);
+}
+
 const BlockSpec& goal_tolerances_block() {
   static const BlockSpec spec = [] {
     std::vector<FieldSpec> fields;
@@ -560,7 +568,7 @@ const BlockSpec& goal_tolerances_block() {
     static std::vector<std::string> default_words;
     default_words.reserve(goals().size());
     for (const auto& g : goals()) {
-      default_words.push_back(fmt::format("{} {}", g.default_tolerance, units::info(g.unit).units.front().name));
+      default_words.push_back(tolerance_words_of(g));
       fields.push_back(quantity(g.key, g.unit, "How well this goal must hold.").defaults_by(default_words.back()));
     }
     return BlockSpec{"goal_tolerances", "goal tolerances", "goal tolerances",
@@ -605,7 +613,7 @@ const BlockSpec& target_block() {
       goal_keys.push_back(g.key);
       fields.push_back(quantity(g.key, g.unit, "A goal: this component of the state at the end of `at`."));
       if (!tolerance_words.empty()) tolerance_words += ", ";
-      tolerance_words += fmt::format("{} {} for {}", g.default_tolerance, units::info(g.unit).units.front().name, g.key);
+      tolerance_words += fmt::format("{} for {}", tolerance_words_of(g), g.key);
     }
     FieldSpec one_tolerance = quantity_of("tolerance", KindFrom::varied_value,
                                           "EPS: converged when |x_next - x| < tolerance; of the varied value's kind, "

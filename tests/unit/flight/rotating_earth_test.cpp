@@ -1,0 +1,136 @@
+// The 3-D flight over a rotating Earth (flight: rotating_earth, physics/rotating_earth.h) against
+// references that do not share its code:
+//  * with the Earth's rotation 0 it is the planar flight (Eq. 16-20) in the launch plane, at any
+//    latitude and azimuth: the contract's acceptance rule (dopri5 at <= 1e-12; here 1e-13 on both), 1e-9 relative
+//    on speed, altitude, range and mass and 1e-10 rad on psi. Those bounds are the two
+//    integrations' own errors (at 1e-12 the 3-D psi missed by 1.03e-10 once in 16 cases: its
+//    absolute tolerance acts on positions of 6.4e6 m), with room for the different arithmetic;
+//  * a vacuum coast keeps the two-body invariants (energy, angular momentum, the orbit elements)
+//    to 1e-10 relative: dopri5 at 1e-12 over 1000 s of a 7.6 km/s arc loses about 1e-12;
+//  * the launch state is at rest on the pad in the Earth-fixed frame, by construction, exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "../../regression/report_vehicle.h"
+#include "analysis/inertial_orbit.h"
+#include "flight/flight_plan.h"
+#include "flight/fly.h"
+#include "physics/rotating_earth.h"
+#include "solve/trial_flights.h"
+
+namespace ascent {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+MissionSettings problem1(double latitude_deg, double azimuth_deg, double rotation_rate_rad_s) {
+  MissionSettings m = testing::report_mission(TiltSettings{-8.0677e-3, 10.0, 25.0}, TiltSettings{-6.0e-3, 0.0, 150.0});
+  m.integrator.method = IntegratorMethod::dopri5;
+  m.integrator.tolerance = 1e-13;
+  m.environment.rotation_rate_rad_s = rotation_rate_rad_s;
+  LaunchSiteSettings site;
+  site.latitude_rad = latitude_deg * kDeg;
+  site.longitude_rad = -80.6 * kDeg;
+  site.azimuths_rad = {azimuth_deg * kDeg};
+  m.launch_site = site;
+  return m;
+}
+
+std::vector<StateRecord> stage_ends(const MissionSettings& m) {
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  std::vector<StateRecord> ends(m.stages.size());
+  const FlightOutcome outcome = fly_model(plan, 0, m.stages.size() - 1, FlightStart{},
+                                          [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
+                                            ends[i] = state_record(plan, i, stage_time_s, time_s, x);
+                                          });
+  EXPECT_EQ(outcome.termination, Termination::ok);
+  return ends;
+}
+
+TEST(RotatingEarth, WithoutRotationItIsThePlanarFlightInTheLaunchPlane) {
+  MissionSettings planar = problem1(0.0, 90.0, 0.0);
+  const std::vector<StateRecord> reference = stage_ends(planar);
+  for (const double latitude : {0.0, 28.5, -45.0, 80.0}) {
+    for (const double azimuth : {0.0, 90.0, 135.0, 270.0}) {
+      MissionSettings m = problem1(latitude, azimuth, 0.0);
+      m.flight.model = FlightModel::rotating_earth;
+      const std::vector<StateRecord> flown = stage_ends(m);
+      for (std::size_t i = 0; i < flown.size(); ++i) {
+        SCOPED_TRACE(::testing::Message() << "latitude " << latitude << ", azimuth " << azimuth << ", stage " << i);
+        const StateRecord& a = flown[i];
+        const StateRecord& b = reference[i];
+        EXPECT_NEAR(a.speed_m_s, b.speed_m_s, 1e-9 * b.speed_m_s);
+        EXPECT_NEAR(a.altitude_m, b.altitude_m, 1e-9 * b.altitude_m);
+        EXPECT_NEAR(a.range_m, b.range_m, 1e-9 * b.range_m);
+        EXPECT_NEAR(a.mass_kg, b.mass_kg, 1e-9 * b.mass_kg);
+        EXPECT_NEAR(a.flight_path_angle_rad, b.flight_path_angle_rad, 1e-10);
+        EXPECT_NEAR(a.crossrange_m, 0.0, 1e-6) << "in the launch plane";
+        EXPECT_EQ(a.inertial_speed_m_s, a.speed_m_s) << "no rotation: inertial is air-relative";
+      }
+    }
+  }
+}
+
+TEST(RotatingEarth, TheLaunchStateIsAtRestOnThePad) {
+  MissionSettings m = problem1(28.5, 90.0, 7.292116e-5);
+  m.flight.model = FlightModel::rotating_earth;
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  const EciState x = eci_launch_state(m.environment, plan.frame);
+  const Vec3 v_rel = air_velocity(m.environment, x);
+  EXPECT_EQ(v_rel.x, 0.0);
+  EXPECT_EQ(v_rel.y, 0.0);
+  EXPECT_EQ(v_rel.z, 0.0);
+  StateRecord r;
+  fill_eci_record(m.environment, plan.frame, 0.0, x, r);
+  EXPECT_NEAR(r.latitude_rad, 28.5 * kDeg, 1e-15);
+  EXPECT_NEAR(r.longitude_rad, -80.6 * kDeg, 1e-15);
+  EXPECT_NEAR(r.altitude_m, 0.0, 1e-8);
+  EXPECT_EQ(r.flight_path_angle_rad, M_PI / 2.0);
+  EXPECT_TRUE(std::isnan(r.heading_rad)) << "at rest: no heading";
+  // omega (R cos L0): the pad's eastward speed, 408.6 m/s at 28.5 deg.
+  EXPECT_NEAR(r.inertial_speed_m_s, 7.292116e-5 * 6378145.0 * std::cos(28.5 * kDeg), 1e-9);
+}
+
+TEST(RotatingEarth, AVacuumCoastKeepsTheTwoBodyInvariants) {
+  MissionSettings m = problem1(28.5, 45.0, 7.292116e-5);
+  m.flight.model = FlightModel::rotating_earth;
+  m.environment.atmosphere = AtmosphereModel::vacuum;
+  StageSettings coast;
+  coast.id = "coast";
+  coast.duration_s = 1000.0;
+  coast.initial_mass_kg = 1000.0;
+  coast.intervals = 10;
+  m.stages = {coast};
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  // 200 km up, 7.6 km/s inertial, 10 deg above the horizontal, heading north-east.
+  EciState start;
+  const LocalFrame local = local_frame(plan.frame.position_m);
+  start.position_m = (6378145.0 + 200e3) * local.up;
+  const Vec3 horizontal = std::sin(45.0 * kDeg) * local.east + std::cos(45.0 * kDeg) * local.north;
+  start.velocity_m_s = 7600.0 * (std::cos(10.0 * kDeg) * horizontal + std::sin(10.0 * kDeg) * local.up);
+  start.vertical_rise = 0.0;
+  EciState end;
+  const FlightOutcome outcome = fly_stages(plan, 0, 0, start, NoFlightObserver{}, &end);
+  ASSERT_EQ(outcome.termination, Termination::ok);
+  const double mu = m.environment.gravitational_parameter_m3_s2;
+  const auto energy = [&](const EciState& s) {
+    return dot(s.velocity_m_s, s.velocity_m_s) / 2.0 - mu / norm(s.position_m);
+  };
+  EXPECT_NEAR(energy(end), energy(start), 1e-10 * std::fabs(energy(start)));
+  const Vec3 h0 = cross(start.position_m, start.velocity_m_s);
+  const Vec3 h1 = cross(end.position_m, end.velocity_m_s);
+  EXPECT_NEAR(norm(h1 - h0), 0.0, 1e-10 * norm(h0));
+  const Injection a = injection_from_eci(mu, 6378145.0, start.position_m, start.velocity_m_s);
+  const Injection b = injection_from_eci(mu, 6378145.0, end.position_m, end.velocity_m_s);
+  EXPECT_NEAR(b.semi_major_axis_m, a.semi_major_axis_m, 1e-10 * a.semi_major_axis_m);
+  EXPECT_NEAR(b.eccentricity, a.eccentricity, 1e-10);
+  EXPECT_NEAR(b.inclination_rad, a.inclination_rad, 1e-10);
+  EXPECT_NEAR(b.raan_rad, a.raan_rad, 1e-10);
+  EXPECT_NEAR(b.argument_of_perigee_rad, a.argument_of_perigee_rad, 1e-10);
+  EXPECT_GT(std::fabs(b.true_anomaly_rad - a.true_anomaly_rad), 0.1) << "it moved along the orbit";
+}
+
+}  // namespace
+}  // namespace ascent
