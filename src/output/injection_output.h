@@ -1,13 +1,13 @@
 // The injection (analysis/injection.h) at the output boundary: km, km/s and degrees, in the
 // summary's `injection`, in injection-table.csv (one row per launch azimuth) and in the text
-// report. The degrees are rounded to 12 significant digits: 90 deg read in and converted to
-// radians comes back as 90, not 89.99999999999999 (the conversion itself is good to ~1e-14).
+// report, degrees as output/degrees_output.h rounds them.
 #pragma once
 
 #include <string>
 #include <string_view>
 
 #include "base/json_writer.h"
+#include "output/degrees_output.h"
 #include "settings/mission_settings.h"
 #include "solve/summary.h"
 
@@ -17,8 +17,6 @@ namespace ascent {
 inline constexpr std::string_view kInjectionNote =
     "Earth rotation added after the flight (Eq. 25-26), as the report does: the flight itself is computed on a "
     "stationary Earth, so this is an approximation of about 1e-3 on speed";
-
-double degrees_for_output(double radians);
 
 // The summary's `injection` object: the first launch azimuth's injection.
 void write_injection_json(JsonWriter& out, const Injection& injection, const LaunchSiteSettings& site,
