@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "output/csv_number.h"
+#include "output/degrees_output.h"
 
 namespace ascent {
 
@@ -38,35 +39,63 @@ constexpr Column kColumns[] = {
     {"acceleration_g", [](const TrajectoryRow& r) { return r.acceleration_g; }},
 };
 
-}  // namespace
+// After those, in the 3-D model only (a planar file keeps its columns): where the vehicle is over
+// the rotating Earth, and the ECI state itself. NaN (an empty field) where undefined, such as the
+// heading of a vertical v_rel.
+constexpr Column kColumns3d[] = {
+    {"latitude_deg", [](const TrajectoryRow& r) { return degrees_for_output(r.state.latitude_rad); }},
+    {"longitude_deg", [](const TrajectoryRow& r) { return degrees_for_output(r.state.longitude_rad); }},
+    {"heading_deg", [](const TrajectoryRow& r) { return degrees_for_output(r.state.heading_rad); }},
+    {"crossrange_km", [](const TrajectoryRow& r) { return r.state.crossrange_m / 1000.0; }},
+    {"inertial_speed_km_s", [](const TrajectoryRow& r) { return r.state.inertial_speed_m_s / 1000.0; }},
+    {"x_eci_km", [](const TrajectoryRow& r) { return r.state.position_m.x / 1000.0; }},
+    {"y_eci_km", [](const TrajectoryRow& r) { return r.state.position_m.y / 1000.0; }},
+    {"z_eci_km", [](const TrajectoryRow& r) { return r.state.position_m.z / 1000.0; }},
+    {"vx_eci_km_s", [](const TrajectoryRow& r) { return r.state.velocity_m_s.x / 1000.0; }},
+    {"vy_eci_km_s", [](const TrajectoryRow& r) { return r.state.velocity_m_s.y / 1000.0; }},
+    {"vz_eci_km_s", [](const TrajectoryRow& r) { return r.state.velocity_m_s.z / 1000.0; }},
+};
 
-std::string_view trajectory_csv_header() {
-  static const std::string header = [] {
-    std::string out = "stage";
-    for (const Column& c : kColumns) out += "," + std::string(c.name);
-    return out;
-  }();
-  return header;
+bool three_d(FlightModel model) { return model == FlightModel::rotating_earth; }
+
+std::string make_header(FlightModel model) {
+  std::string out = "stage";
+  for (const Column& c : kColumns) out += "," + std::string(c.name);
+  if (three_d(model)) {
+    for (const Column& c : kColumns3d) out += "," + std::string(c.name);
+  }
+  return out;
 }
 
-std::string format_trajectory_row(const TrajectoryRow& row, std::string_view stage_id) {
+}  // namespace
+
+std::string_view trajectory_csv_header(FlightModel model) {
+  static const std::string planar = make_header(FlightModel::planar);
+  static const std::string rotating_earth = make_header(FlightModel::rotating_earth);
+  return three_d(model) ? rotating_earth : planar;
+}
+
+std::string format_trajectory_row(const TrajectoryRow& row, std::string_view stage_id, FlightModel model) {
   fmt::memory_buffer line;
   // Stage ids match [a-z][a-z0-9_]*, so the column never needs CSV quoting.
   line.append(stage_id);
   for (const Column& c : kColumns) append_csv_number(line, c.value(row));
+  if (three_d(model)) {
+    for (const Column& c : kColumns3d) append_csv_number(line, c.value(row));
+  }
   return fmt::to_string(line);
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, std::vector<std::string> stage_ids)
-    : out_(out), stage_ids_(std::move(stage_ids)) {
-  out_ << trajectory_csv_header() << '\n';
+TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, std::vector<std::string> stage_ids, FlightModel model)
+    : out_(out), stage_ids_(std::move(stage_ids)), model_(model) {
+  out_ << trajectory_csv_header(model_) << '\n';
 }
 
 void TrajectoryCsvWriter::write(const TrajectoryRow& row) {
   if (row.stage_index >= stage_ids_.size()) {
     throw std::logic_error(fmt::format("trajectory row for stage {} of {}", row.stage_index, stage_ids_.size()));
   }
-  out_ << format_trajectory_row(row, stage_ids_[row.stage_index]) << '\n';
+  out_ << format_trajectory_row(row, stage_ids_[row.stage_index], model_) << '\n';
 }
 
 }  // namespace ascent

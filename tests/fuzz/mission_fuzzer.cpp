@@ -193,7 +193,7 @@ void solve_briefly(ascent::MissionSettings mission) {
     if (++trials > kMaxTrials) throw BudgetSpent{};
   };
   observers.on_trajectory = [&](const ascent::TrajectoryRow& row) {
-    csv += ascent::format_trajectory_row(row, mission.stages.at(row.stage_index).id);
+    csv += ascent::format_trajectory_row(row, mission.stages.at(row.stage_index).id, mission.flight.model);
   };
   ascent::Summary summary;
   try {

@@ -93,6 +93,59 @@ TEST(TrajectoryCsv, EveryRowHasAsManyFieldsAsTheHeader) {
   EXPECT_EQ(commas(format_trajectory_row(row, "burn1")), commas(trajectory_csv_header()));
 }
 
+// A 3-D row: each value exactly representable or a round number of degrees, so that its km and
+// degree forms are known (degrees_for_output rounds 28.5 deg's radians back to 28.5).
+TrajectoryRow sample_row_3d() {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  TrajectoryRow row = sample_row();
+  row.state.latitude_rad = 28.5 * kDeg;
+  row.state.longitude_rad = -80.5 * kDeg;
+  row.state.heading_rad = 90.0 * kDeg;
+  row.state.crossrange_m = -1250.0;
+  row.state.inertial_speed_m_s = 2590.5;
+  row.state.position_m = {5625000.0, -937500.0, 3000000.0};
+  row.state.velocity_m_s = {125.5, 2500.0, -62.5};
+  return row;
+}
+
+TEST(TrajectoryCsv, ThreeDHeaderAddsItsColumnsAfterThePlanarOnes) {
+  const std::string_view planar = trajectory_csv_header();
+  const std::string_view three_d = trajectory_csv_header(FlightModel::rotating_earth);
+  EXPECT_EQ(three_d.substr(0, planar.size()), planar);
+  EXPECT_EQ(three_d.substr(planar.size()),
+            ",latitude_deg,longitude_deg,heading_deg,crossrange_km,inertial_speed_km_s,x_eci_km,y_eci_km,z_eci_km,"
+            "vx_eci_km_s,vy_eci_km_s,vz_eci_km_s");
+  EXPECT_EQ(trajectory_csv_header(FlightModel::planar), planar);
+}
+
+TEST(TrajectoryCsv, ThreeDRowInDegreesAndKilometres) {
+  EXPECT_EQ(format_trajectory_row(sample_row_3d(), "burn1", FlightModel::rotating_earth),
+            "burn1,120.5,2.1815,0.75,12.345,0.25,110000.25,-0.0625,2958000,1234.5,-12.25,3.5,45000,"
+            "2.5,0.25,0.0625,0.0005,0.00525,2.75,"
+            "28.5,-80.5,90,-1.25,2.5905,5625,-937.5,3000,0.1255,2.5,-0.0625");
+}
+
+TEST(TrajectoryCsv, PlanarRowIgnoresTheThreeDValues) {
+  EXPECT_EQ(format_trajectory_row(sample_row_3d(), "coast1"), format_trajectory_row(sample_row(), "coast1"));
+}
+
+TEST(TrajectoryCsv, ThreeDUndefinedHeadingIsAnEmptyField) {
+  TrajectoryRow row = sample_row_3d();
+  row.state.heading_rad = std::nan("");  // v_rel vertical, on the pad
+  const std::string line = format_trajectory_row(row, "burn1", FlightModel::rotating_earth);
+  EXPECT_NE(line.find(",28.5,-80.5,,-1.25,"), std::string::npos) << line;
+  auto commas = [](std::string_view text) { return std::count(text.begin(), text.end(), ','); };
+  EXPECT_EQ(commas(line), commas(trajectory_csv_header(FlightModel::rotating_earth)));
+}
+
+TEST(TrajectoryCsv, ThreeDWriterWritesTheThreeDHeaderAndRows) {
+  std::ostringstream out;
+  TrajectoryCsvWriter writer(out, {"burn1", "coast1"}, FlightModel::rotating_earth);
+  writer.write(sample_row_3d());
+  EXPECT_EQ(out.str(), std::string(trajectory_csv_header(FlightModel::rotating_earth)) + "\n" +
+                           format_trajectory_row(sample_row_3d(), "coast1", FlightModel::rotating_earth) + "\n");
+}
+
 TEST(TrajectoryCsv, RowOfAnUnknownStageIsABug) {
   std::ostringstream out;
   TrajectoryCsvWriter writer(out, {"burn1"});
