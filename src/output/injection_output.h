@@ -18,7 +18,22 @@ inline constexpr std::string_view kInjectionNote =
     "Earth rotation added after the flight (Eq. 25-26), as the report does: the flight itself is computed on a "
     "stationary Earth, so this is an approximation of about 1e-3 on speed";
 
-// The summary's `injection` object: the first launch azimuth's injection.
+// The 3-D model's (flight: rotating_earth): the rotation is flown, so nothing is approximated after.
+inline constexpr std::string_view kFlownInjectionNote =
+    "the flown inertial state of the 3-D model over a rotating Earth (flight: rotating_earth), not the post-hoc "
+    "Eq. 25-26 approximation";
+
+// The note that goes with `injection`: which of the two it is.
+std::string_view injection_note(const Injection& injection);
+
+// The orbit's keys, into an object the caller has opened: the inertial state, the inclination,
+// from a flown state raan_deg, argument_of_perigee_deg and true_anomaly_deg (null where
+// undefined), then the size and shape and `orbit`. The summary's `injection` and each 3-D
+// `stages[].end.orbit` share them.
+void write_orbit_keys(JsonWriter& out, const Injection& injection);
+
+// The summary's `injection` object: the first launch azimuth's injection. A flown one has no
+// rotation stage, altitude or speed (the rotation is in the flight), and the pad's longitude.
 void write_injection_json(JsonWriter& out, const Injection& injection, const LaunchSiteSettings& site,
                           const MissionSettings& mission, const Summary& summary);
 

@@ -10,14 +10,37 @@
 namespace ascent {
 namespace {
 
-void write_state(JsonWriter& out, const StateRecord& state) {
-  out.begin_object();
+// A state's keys, into an object the caller has opened; the 3-D model's after the planar ones.
+void write_state_keys(JsonWriter& out, const StateRecord& state, FlightModel model) {
   out.key("time_s").value(state.time_s);
   out.key("speed_km_s").value(state.speed_m_s / 1000.0);
   out.key("flight_path_angle_rad").value(state.flight_path_angle_rad);
   out.key("altitude_km").value(state.altitude_m / 1000.0);
   out.key("range_km").value(state.range_m / 1000.0);
   out.key("mass_kg").value(state.mass_kg);
+  if (model != FlightModel::rotating_earth) return;
+  out.key("latitude_deg").value(degrees_for_output(state.latitude_rad));
+  out.key("longitude_deg").value(degrees_for_output(state.longitude_rad));
+  out.key("heading_deg").value(degrees_for_output(state.heading_rad));  // null where v_rel is vertical
+  out.key("crossrange_km").value(state.crossrange_m / 1000.0);
+  out.key("inertial_speed_km_s").value(state.inertial_speed_m_s / 1000.0);
+}
+
+void write_state(JsonWriter& out, const StateRecord& state, FlightModel model) {
+  out.begin_object();
+  write_state_keys(out, state, model);
+  out.end_object();
+}
+
+// A stage's end; in 3-D also the orbit the flown inertial state is on there.
+void write_stage_end(JsonWriter& out, const StageEnd& stage, FlightModel model) {
+  out.begin_object();
+  write_state_keys(out, stage.end, model);
+  if (model == FlightModel::rotating_earth && stage.orbit) {
+    out.key("orbit").begin_object();
+    write_orbit_keys(out, *stage.orbit);
+    out.end_object();
+  }
   out.end_object();
 }
 
@@ -77,6 +100,7 @@ void write_budget(JsonWriter& out, const LossBudget& budget) {
   out.key("drag_loss_km_s").value(budget.drag_loss_m_s / 1000.0);
   out.key("steering_loss_km_s").value(budget.steering_loss_m_s / 1000.0);
   out.key("back_pressure_loss_km_s").value(budget.back_pressure_loss_m_s / 1000.0);
+  if (budget.rotation_m_s) out.key("rotation_km_s").value(*budget.rotation_m_s / 1000.0);  // 3-D only
   out.key("burns").begin_array();
   for (const LossBudget::Burn& burn : budget.burns) {
     out.begin_object();
@@ -144,14 +168,14 @@ void write_summary_json(JsonWriter& out, const Summary& summary, const MissionSe
     out.begin_object();
     out.key("id").value(stage.id);
     out.key("end");
-    write_state(out, stage.end);
+    write_stage_end(out, stage, summary.flight_model);
     out.end_object();
   }
   out.end_array();
   // Always present, null when the final flight did not complete, so readers need no key test.
   out.key("final");
   if (summary.final) {
-    write_state(out, *summary.final);
+    write_state(out, *summary.final, summary.flight_model);
   } else {
     out.null();
   }

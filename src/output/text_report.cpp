@@ -88,19 +88,39 @@ void append_target(std::string& out, std::size_t index, const TargetResult& resu
 
 void append_burnout_table(std::string& out, const Summary& summary) {
   using Align = TextTable::Align;
-  TextTable table({{"stage", Align::left},
-                   {"time (s)"},
-                   {"speed (km/s)"},
-                   {"flight-path angle (rad)"},
-                   {"altitude (km)"},
-                   {"range (km)"},
-                   {"mass (kg)"}});
-  // Fixed decimals keep the columns aligned: 1 ms, 1 mm/s, 1 nrad, 0.1 m, 0.1 m, 10 g.
+  const bool three_d = summary.flight_model == FlightModel::rotating_earth;
+  std::vector<TextTable::Column> columns = {{"stage", Align::left}, {"time (s)"},    {"speed (km/s)"},
+                                            {"flight-path angle (rad)"}, {"altitude (km)"}, {"range (km)"},
+                                            {"mass (kg)"}};
+  if (three_d) {
+    for (const char* name : {"latitude (deg)", "longitude (deg)", "heading (deg)", "crossrange (km)",
+                             "inertial speed (km/s)"}) {
+      columns.push_back({name});
+    }
+  }
+  TextTable table(std::move(columns));
+  // Fixed decimals keep the columns aligned: 1 ms, 1 mm/s, 1 nrad, 0.1 m, 0.1 m, 10 g; in 3-D
+  // 1e-6 deg (0.1 m on the ground), 0.1 m and 1 mm/s.
+  const auto fixed = [](double value, int decimals) {
+    return std::isfinite(value) ? fmt::format("{:.{}f}", value, decimals) : std::string("-");
+  };
   for (const StageEnd& stage : summary.stages) {
     const StateRecord& s = stage.end;
-    table.add_row({stage.id, fmt::format("{:.3f}", s.time_s), fmt::format("{:.6f}", s.speed_m_s / 1000.0),
-                   fmt::format("{:.9f}", s.flight_path_angle_rad), fmt::format("{:.4f}", s.altitude_m / 1000.0),
-                   fmt::format("{:.4f}", s.range_m / 1000.0), fmt::format("{:.2f}", s.mass_kg)});
+    std::vector<std::string> cells = {stage.id,
+                                      fmt::format("{:.3f}", s.time_s),
+                                      fmt::format("{:.6f}", s.speed_m_s / 1000.0),
+                                      fmt::format("{:.9f}", s.flight_path_angle_rad),
+                                      fmt::format("{:.4f}", s.altitude_m / 1000.0),
+                                      fmt::format("{:.4f}", s.range_m / 1000.0),
+                                      fmt::format("{:.2f}", s.mass_kg)};
+    if (three_d) {
+      cells.push_back(fixed(degrees_for_output(s.latitude_rad), 6));
+      cells.push_back(fixed(degrees_for_output(s.longitude_rad), 6));
+      cells.push_back(fixed(degrees_for_output(s.heading_rad), 6));  // "-" where v_rel is vertical
+      cells.push_back(fixed(s.crossrange_m / 1000.0, 4));
+      cells.push_back(fixed(s.inertial_speed_m_s / 1000.0, 6));
+    }
+    table.add_row(std::move(cells));
   }
   out += table.render();
 }
