@@ -1,13 +1,13 @@
 // The injection (analysis/injection.h) at the output boundary: km, km/s and degrees, in the
 // summary's `injection`, in injection-table.csv (one row per launch azimuth) and in the text
-// report. The degrees are rounded to 12 significant digits: 90 deg read in and converted to
-// radians comes back as 90, not 89.99999999999999 (the conversion itself is good to ~1e-14).
+// report, degrees as output/degrees_output.h rounds them.
 #pragma once
 
 #include <string>
 #include <string_view>
 
 #include "base/json_writer.h"
+#include "output/degrees_output.h"
 #include "settings/mission_settings.h"
 #include "solve/summary.h"
 
@@ -18,9 +18,22 @@ inline constexpr std::string_view kInjectionNote =
     "Earth rotation added after the flight (Eq. 25-26), as the report does: the flight itself is computed on a "
     "stationary Earth, so this is an approximation of about 1e-3 on speed";
 
-double degrees_for_output(double radians);
+// The 3-D model's (flight: rotating_earth): the rotation is flown, so nothing is approximated after.
+inline constexpr std::string_view kFlownInjectionNote =
+    "the flown inertial state of the 3-D model over a rotating Earth (flight: rotating_earth), not the post-hoc "
+    "Eq. 25-26 approximation";
 
-// The summary's `injection` object: the first launch azimuth's injection.
+// The note that goes with `injection`: which of the two it is.
+std::string_view injection_note(const Injection& injection);
+
+// The orbit's keys, into an object the caller has opened: the inertial state, the inclination,
+// from a flown state raan_deg, argument_of_perigee_deg and true_anomaly_deg (null where
+// undefined), then the size and shape and `orbit`. The summary's `injection` and each 3-D
+// `stages[].end.orbit` share them.
+void write_orbit_keys(JsonWriter& out, const Injection& injection);
+
+// The summary's `injection` object: the first launch azimuth's injection. A flown one has no
+// rotation stage, altitude or speed (the rotation is in the flight), and the pad's longitude.
 void write_injection_json(JsonWriter& out, const Injection& injection, const LaunchSiteSettings& site,
                           const MissionSettings& mission, const Summary& summary);
 
