@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <cmath>
 
 #include "integrate/rk4.h"
 #include "physics/equations_of_motion.h"
@@ -125,6 +126,22 @@ void BM_Run1Dopri5Solve(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Run1Dopri5Solve)->Unit(benchmark::kMillisecond);
+
+// The same mission flown in 3-D over the rotating Earth from Cape Canaveral, due east (the
+// contract's flight: rotating_earth), its tilt solved for psi = 0 as in the planar one: the cost of
+// the second flight model against BM_Run1Dopri5Solve (the issue asks for within 3x).
+void BM_Run1Dopri5Solve3D(benchmark::State& state) {
+  MissionSettings mission = run1_dopri5_mission();
+  mission.flight.model = FlightModel::rotating_earth;
+  LaunchSiteSettings site;
+  site.latitude_rad = 28.5 * M_PI / 180.0;
+  site.longitude_rad = -80.6 * M_PI / 180.0;
+  site.azimuths_rad = {M_PI / 2.0};
+  mission.launch_site = site;
+  for (auto _ : state) benchmark::DoNotOptimize(solve_mission(mission));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Run1Dopri5Solve3D)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ascent::bench

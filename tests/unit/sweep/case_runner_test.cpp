@@ -16,6 +16,8 @@
 #include <new>
 
 #include "solve/solve_mission.h"
+#include "flight/flight_plan.h"
+#include "physics/rotating_earth.h"
 #include "sweep/case_runner.h"
 #include "sweep_test_support.h"
 
@@ -213,4 +215,31 @@ TEST(Regression, VaryMissedVehicleAndLaunchSitePaths) {
   write_value(moved, latitude, 0.5);
   EXPECT_EQ(moved.launch_site->latitude_rad, 0.5);
   EXPECT_EQ(read_value(moved, latitude), 0.5);
+}
+
+// The 3-D right-hand side (physics/rotating_earth.h) allocates nothing, whatever steers it: the
+// tilt in the launch plane, an attitude table, the vertical rise. It lives here because this
+// binary's one counting operator new is in this file.
+TEST(RotatingEarthRightHandSide, AllocatesNothing) {
+  MissionSettings m = report_mission("problem-1");
+  m.flight.model = FlightModel::rotating_earth;
+  LaunchSiteSettings site;
+  site.latitude_rad = 0.5;
+  site.azimuths_rad = {1.5};
+  m.launch_site = site;
+  m.stages[2].attitude = AttitudeSettings{{{0.0, 0.2}, {100.0, 0.0}}, {{0.0, 1.5}, {100.0, 1.6}}};
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  EciState x = eci_launch_state(m.environment, plan.frame);
+  x.velocity_m_s = x.velocity_m_s + Vec3{10.0, 20.0, 30.0};
+  allocations = 0;
+  counting = true;
+  for (std::size_t i = 0; i < plan.stages.size(); ++i) {
+    for (double t : {0.0, 20.0, 50.0}) {
+      x.vertical_rise = t == 0.0 ? 1.0 : 0.0;
+      const EciState d = eci_equations_of_motion(plan.stages[i].model, m.environment, plan.frame, t, x);
+      x.position_m = x.position_m + 1e-3 * d.velocity_m_s;
+    }
+  }
+  counting = false;
+  EXPECT_EQ(allocations, 0u);
 }
