@@ -7,16 +7,23 @@
 //    absolute tolerance acts on positions of 6.4e6 m), with room for the different arithmetic;
 //  * a vacuum coast keeps the two-body invariants (energy, angular momentum, the orbit elements)
 //    to 1e-10 relative: dopri5 at 1e-12 over 1000 s of a 7.6 km/s arc loses about 1e-12;
-//  * the launch state is at rest on the pad in the Earth-fixed frame, by construction, exactly.
+//  * the launch state is at rest on the pad in the Earth-fixed frame, by construction, exactly;
+//  * launch.pitch_over: the classic gravity turn (missions/gravity-turn/classic.yaml) in 3-D at
+//    rotation 0 is the planar one, to the same bounds as above;
+//  * an attitude table's body axis has the elevation and azimuth the table gives (geometry, to
+//    rounding), and a stage pitched at 90 deg throughout flies the vertical flight of a stage
+//    without tilt (Eq. 16 with psi = pi/2), to the integration's error.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "../../regression/report_vehicle.h"
 #include "analysis/inertial_orbit.h"
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
+#include "loader/load_mission.h"
 #include "physics/rotating_earth.h"
 #include "solve/trial_flights.h"
 
@@ -130,6 +137,63 @@ TEST(RotatingEarth, AVacuumCoastKeepsTheTwoBodyInvariants) {
   EXPECT_NEAR(b.raan_rad, a.raan_rad, 1e-10);
   EXPECT_NEAR(b.argument_of_perigee_rad, a.argument_of_perigee_rad, 1e-10);
   EXPECT_GT(std::fabs(b.true_anomaly_rad - a.true_anomaly_rad), 0.1) << "it moved along the orbit";
+}
+
+TEST(RotatingEarth, ThePitchOverIsThePlanarOneWithoutRotation) {
+  MissionSettings planar =
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/gravity-turn/classic.yaml");
+  planar.integrator.tolerance = 1e-13;
+  planar.integrator.output_step_s.reset();
+  const std::vector<StateRecord> reference = stage_ends(planar);
+  MissionSettings m = planar;
+  m.flight.model = FlightModel::rotating_earth;
+  m.environment.rotation_rate_rad_s = 0.0;
+  LaunchSiteSettings site;
+  site.latitude_rad = 40.0 * kDeg;
+  site.azimuths_rad = {60.0 * kDeg};
+  m.launch_site = site;
+  const StateRecord a = stage_ends(m).back();
+  const StateRecord& b = reference.back();
+  EXPECT_NEAR(a.speed_m_s, b.speed_m_s, 1e-9 * b.speed_m_s);
+  EXPECT_NEAR(a.altitude_m, b.altitude_m, 1e-9 * b.altitude_m);
+  EXPECT_NEAR(a.range_m, b.range_m, 1e-9 * b.range_m);
+  EXPECT_NEAR(a.flight_path_angle_rad, b.flight_path_angle_rad, 1e-10);
+  EXPECT_NEAR(a.crossrange_m, 0.0, 1e-6) << "the turn stays in the launch plane";
+}
+
+TEST(RotatingEarth, AnAttitudeTableSetsTheBodyAxisElevationAndAzimuth) {
+  MissionSettings m = problem1(28.5, 90.0, 7.292116e-5);
+  m.flight.model = FlightModel::rotating_earth;
+  m.stages[2].tilt.reset();
+  m.stages[2].attitude = AttitudeSettings{{{0.0, 40.0 * kDeg}, {100.0, 20.0 * kDeg}}, {{0.0, 80.0 * kDeg}, {50.0, 100.0 * kDeg}}};
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  EciState x = eci_launch_state(m.environment, plan.frame);
+  x.position_m = (1.0 + 80e3 / 6378145.0) * x.position_m;
+  x.velocity_m_s = x.velocity_m_s + Vec3{1000.0, 2000.0, 500.0};
+  // Stage time 25 s: pitch 40 + (20 - 40) 25/100 = 35 deg; heading 80 + 20 25/50 = 90 deg.
+  const EciForceSample f = eci_forces(plan.stages[2].model, m.environment, plan.frame, 25.0, x, false);
+  const LocalFrame local = local_frame(x.position_m);
+  EXPECT_NEAR(std::asin(dot(f.body_axis, local.up)), 35.0 * kDeg, 1e-14);
+  EXPECT_NEAR(std::atan2(dot(f.body_axis, local.east), dot(f.body_axis, local.north)), 90.0 * kDeg, 1e-14);
+  // Past the last node the last angle holds: 20 deg at 150 s.
+  const EciForceSample later = eci_forces(plan.stages[2].model, m.environment, plan.frame, 150.0, x, false);
+  EXPECT_NEAR(std::asin(dot(later.body_axis, local.up)), 20.0 * kDeg, 1e-14);
+}
+
+TEST(RotatingEarth, AStagePitchedUpThroughoutFliesTheVerticalFlight) {
+  MissionSettings planar = problem1(0.0, 90.0, 0.0);
+  planar.stages.resize(1);
+  planar.stages[0].tilt.reset();
+  planar.stages[0].duration_s = 100.0;
+  const StateRecord reference = stage_ends(planar).back();
+  MissionSettings m = problem1(10.0, 30.0, 0.0);
+  m.flight.model = FlightModel::rotating_earth;
+  m.stages = planar.stages;
+  m.stages[0].attitude = AttitudeSettings{{{0.0, 90.0 * kDeg}, {50.0, 90.0 * kDeg}}, {}};
+  const StateRecord a = stage_ends(m).back();
+  EXPECT_NEAR(a.altitude_m, reference.altitude_m, 1e-9 * reference.altitude_m);
+  EXPECT_NEAR(a.speed_m_s, reference.speed_m_s, 1e-9 * reference.speed_m_s);
+  EXPECT_NEAR(a.range_m, 0.0, 1e-6);
 }
 
 }  // namespace
