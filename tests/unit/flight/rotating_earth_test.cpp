@@ -12,7 +12,10 @@
 //    rotation 0 is the planar one, to the same bounds as above;
 //  * an attitude table's body axis has the elevation and azimuth the table gives (geometry, to
 //    rounding), and a stage pitched at 90 deg throughout flies the vertical flight of a stage
-//    without tilt (Eq. 16 with psi = pi/2), to the integration's error.
+//    without tilt (Eq. 16 with psi = pi/2), to the integration's error;
+//  * environment.j2 turns the orbit's node at the secular rate of first-order theory,
+//    dRAAN/dt = -3/2 n J2 (R/p)^2 cos i (Vallado, Eq. 9-41), to 1 % over ten orbits (the
+//    osculating node also has short-period terms of order J2, 1e-3, that the mean rate omits).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -137,6 +140,37 @@ TEST(RotatingEarth, AVacuumCoastKeepsTheTwoBodyInvariants) {
   EXPECT_NEAR(b.raan_rad, a.raan_rad, 1e-10);
   EXPECT_NEAR(b.argument_of_perigee_rad, a.argument_of_perigee_rad, 1e-10);
   EXPECT_GT(std::fabs(b.true_anomaly_rad - a.true_anomaly_rad), 0.1) << "it moved along the orbit";
+}
+
+TEST(RotatingEarth, J2TurnsTheNodeAtTheSecularRate) {
+  MissionSettings m = problem1(0.0, 90.0, 0.0);
+  m.flight.model = FlightModel::rotating_earth;
+  m.environment.atmosphere = AtmosphereModel::vacuum;
+  m.environment.j2 = 1.08263e-3;
+  const double mu = m.environment.gravitational_parameter_m3_s2;
+  const double R = m.environment.earth_radius_m;
+  const double a = R + 500e3;
+  const double inclination = 51.6 * kDeg;
+  const double n = std::sqrt(mu / (a * a * a));
+  StageSettings coast;
+  coast.id = "coast";
+  coast.duration_s = 10.0 * 2.0 * M_PI / n;
+  coast.initial_mass_kg = 1000.0;
+  coast.intervals = 10;
+  m.stages = {coast};
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  // On the ascending node (RAAN 0): r along x, v in the plane tilted by i about x.
+  EciState start;
+  start.position_m = {a, 0.0, 0.0};
+  start.velocity_m_s = std::sqrt(mu / a) * Vec3{0.0, std::cos(inclination), std::sin(inclination)};
+  start.vertical_rise = 0.0;
+  EciState end;
+  ASSERT_EQ(fly_stages(plan, 0, 0, start, NoFlightObserver{}, &end).termination, Termination::ok);
+  const Injection orbit = injection_from_eci(mu, R, end.position_m, end.velocity_m_s);
+  const double drift = std::remainder(orbit.raan_rad, 2.0 * M_PI);
+  const double secular = -1.5 * n * m.environment.j2 * (R / a) * (R / a) * std::cos(inclination) * coast.duration_s;
+  EXPECT_LT(secular, -0.05) << "about -0.054 rad (-3.1 deg) over ten orbits at 500 km, 51.6 deg";
+  EXPECT_NEAR(drift, secular, 0.01 * std::fabs(secular));
 }
 
 TEST(RotatingEarth, ThePitchOverIsThePlanarOneWithoutRotation) {
