@@ -54,6 +54,8 @@ constexpr Column kColumns3d[] = {
     {"vx_eci_km_s", [](const TrajectoryRow& r) { return r.state.velocity_m_s.x / 1000.0; }},
     {"vy_eci_km_s", [](const TrajectoryRow& r) { return r.state.velocity_m_s.y / 1000.0; }},
     {"vz_eci_km_s", [](const TrajectoryRow& r) { return r.state.velocity_m_s.z / 1000.0; }},
+    {"impact_latitude_deg", [](const TrajectoryRow& r) { return degrees_for_output(r.impact_latitude_rad); }},
+    {"impact_longitude_deg", [](const TrajectoryRow& r) { return degrees_for_output(r.impact_longitude_rad); }},
 };
 
 bool three_d(FlightModel model) { return model == FlightModel::rotating_earth; }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analysis/angle_of_attack_watch.h"
+#include "analysis/impact_point.h"
 #include "solve/launch_site_injections.h"
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
@@ -66,6 +67,11 @@ TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage
   row.back_pressure_loss_m_s = x.losses.back_pressure_m_s;
   row.rotation_loss_m_s = x.losses.rotation_m_s;
   row.acceleration_g = norm(f.specific_force) / kStandardGravity_m_s2;
+  const ImpactPoint impact =
+      impact_point(plan.environment.gravitational_parameter_m3_s2, plan.environment.earth_radius_m,
+                   plan.environment.rotation_rate_rad_s, point.time_s, point.position_m, point.velocity_m_s);
+  row.impact_latitude_rad = impact.latitude_rad;
+  row.impact_longitude_rad = impact.longitude_rad;
   return row;
 }
 

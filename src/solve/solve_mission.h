@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,6 +30,9 @@ struct TrajectoryRow {
   double drag_loss_m_s = 0.0;      // integral of D / M
   double steering_loss_m_s = 0.0;  // integral of (T / M)(1 - cos alpha)
   double back_pressure_loss_m_s = 0.0;  // integral of (T_vac - T) / M
+  // 3-D: the instantaneous impact point (analysis/impact_point.h), NaN when the arc stays up.
+  double impact_latitude_rad = std::numeric_limits<double>::quiet_NaN();
+  double impact_longitude_rad = std::numeric_limits<double>::quiet_NaN();
   double rotation_loss_m_s = 0.0;  // 3-D: integral of v_rel/|v_rel| . (omega x (omega x r))
   double acceleration_g = 0.0;     // sensed: |thrust + lift + drag| / M over g0 = 9.80665 m/s^2
 };
