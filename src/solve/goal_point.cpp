@@ -23,7 +23,8 @@ GoalPoint goal_point(const MissionSettings& mission, const TrialFlights& flights
     return point;
   }
   const InjectionSite planar{site.latitude_rad, flights.end_altitude_m(site.rotation_stage_index),
-                             mission.environment.gravitational_parameter_m3_s2, mission.environment.earth_radius_m};
+                             mission.environment.gravitational_parameter_m3_s2, mission.environment.earth_radius_m,
+                             mission.environment.rotation_rate_rad_s};
   point.injection = injection_at(planar, point.state, site.azimuths_rad.front());
   return point;
 }
