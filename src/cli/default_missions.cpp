@@ -48,6 +48,21 @@ std::vector<std::string> find_default_study_missions(const fs::path& working, co
                    "cmake --install, or name the missions: ascent study MISSION...)");
 }
 
+std::string find_default_mission(const std::string& name, const std::string& command, const fs::path& working,
+                                 const fs::path& installed) {
+  std::error_code ec;
+  if (fs::is_regular_file(working / name, ec)) return name;
+  if (!installed.empty() && fs::is_regular_file(installed / name, ec)) return (installed / name).lexically_normal().string();
+  const std::string where =
+      installed.empty() ? fmt::format("in the working directory {}", working.string())
+                        : fmt::format("in the working directory {} nor in the installed data folder {}",
+                                      working.string(), installed.lexically_normal().string());
+  throw InputError(InputError::Kind::unreadable, command, 0, 0, "", fmt::format("no {} {}", name, where),
+                   fmt::format("the report's mission (run ascent {0} from the source folder, install ascent with "
+                               "cmake --install, or name the mission: ascent {0} MISSION)",
+                               command));
+}
+
 fs::path installed_data_folder() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);

@@ -19,6 +19,11 @@ const std::vector<std::string>& default_study_mission_names();
 std::vector<std::string> find_default_study_missions(const std::filesystem::path& working,
                                                      const std::filesystem::path& installed);
 
+// `name` (a path relative to a folder holding missions/) found in `working` or else `installed`,
+// as find_default_study_missions finds the study's; `command` names the command in the message.
+std::string find_default_mission(const std::string& name, const std::string& command,
+                                 const std::filesystem::path& working, const std::filesystem::path& installed);
+
 // <the running executable's folder>/<ASCENT_DATA_FROM_BIN>: the data folder `cmake --install`
 // fills; empty when the executable's path cannot be read.
 std::filesystem::path installed_data_folder();

@@ -14,6 +14,7 @@
 #include "cli/check_command.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
+#include "cli/rotation_study_command.h"
 #include "cli/schema_command.h"
 #include "cli/solve_command.h"
 #include "cli/study_command.h"
@@ -53,6 +54,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* study_command = add_study_command(app, study);
   ApogeeOptions apogee;
   CLI::App* apogee_command = add_apogee_command(app, apogee);
+  RotationStudyOptions rotation_study;
+  CLI::App* rotation_study_command = add_rotation_study_command(app, rotation_study);
   // Set after the commands so they stay strict: only the top level collects unknown words, so
   // that `ascent bogus` is reported as such rather than as a missing command.
   app.allow_extras();
@@ -82,6 +85,7 @@ int run_cli(int argc, char** argv) {
       if (atmosphere_command->parsed()) return run_atmosphere(atmosphere);
       if (study_command->parsed()) return run_study(study);
       if (apogee_command->parsed()) return run_apogee(apogee);
+      if (rotation_study_command->parsed()) return run_rotation_study_command(rotation_study);
       return std::nullopt;
     };
     if (const std::optional<int> status = run()) {
