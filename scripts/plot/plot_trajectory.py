@@ -22,12 +22,18 @@ columns: |thrust + lift + drag| / M, as the summary's `events.max_acceleration` 
 (an empty drag or lift, undefined in vacuum, counts as zero).
 Angles are shown in degrees, dynamic pressure in kPa.
 
+A 3-D trajectory (flight: rotating_earth; its file has the latitude_deg and longitude_deg
+columns) adds a seventh panel, the ground track: latitude against longitude, the launch site
+marked with a star and each stage start with a circle and the stage's name. Planar files keep
+their six panels.
+
 Outputs, for each format in --format (default png and svg):
 
   PREFIX.png, PREFIX.svg       one figure with all six panels (always written)
   with --separate, also one figure per panel:
   PREFIX-altitude-range, PREFIX-speed, PREFIX-flight-path-angle, PREFIX-angle-of-attack,
   PREFIX-dynamic-pressure, PREFIX-acceleration   (.png, .svg)
+  and, for 3-D trajectories, PREFIX-ground-track
 
 Each run's legend label is --label (in the order of the runs), else the name of the folder
 holding its trajectory.csv. The title names the mission(s), read from the `summary.json` next
@@ -65,6 +71,8 @@ COLUMNS = ["stage", "time_s", "speed_km_s", "flight_path_angle_rad", "altitude_k
 RUN_COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2",
                "#17becf", "#7f7f7f", "#bcbd22"]
 BOUNDARY_GREY = "#555555"
+# The columns only a 3-D trajectory.csv has (after the planar ones), for the ground track.
+GROUND_TRACK_COLUMNS = ["latitude_deg", "longitude_deg"]
 
 
 class Run:
@@ -77,6 +85,9 @@ class Run:
         self.final = None
         self.stage = []
         self.col = {name: [] for name in COLUMNS[1:]}
+        # 3-D only: latitude and longitude (deg), or None for a planar file.
+        self.latitude = None
+        self.longitude = None
         self._read()
         self._read_summary()
         self.accel_g = [sensed_acceleration_g(t, d, l, a, m) for t, d, l, a, m in zip(
@@ -98,6 +109,10 @@ class Run:
             if header[:len(COLUMNS)] != COLUMNS:
                 sys.exit(f"plot_trajectory: {self.path}: header is\n  {','.join(header)}\n"
                          f"expected it to start with\n  {','.join(COLUMNS)}")
+            track = [header.index(name) if name in header else None
+                     for name in GROUND_TRACK_COLUMNS]
+            if None not in track:
+                self.latitude, self.longitude = [], []
             for lineno, row in enumerate(reader, start=2):
                 if not row:
                     continue
@@ -111,6 +126,15 @@ class Run:
                     except ValueError:
                         sys.exit(f"plot_trajectory: {self.path}:{lineno}: column {name}: "
                                  f"'{text}' is not a number")
+                if self.latitude is not None:
+                    for name, k, out in zip(GROUND_TRACK_COLUMNS, track,
+                                            (self.latitude, self.longitude)):
+                        text = row[k] if k < len(row) else ""
+                        try:
+                            out.append(float(text) if text.strip() else math.nan)
+                        except ValueError:
+                            sys.exit(f"plot_trajectory: {self.path}:{lineno}: column {name}: "
+                                     f"'{text}' is not a number")
         if not self.stage:
             sys.exit(f"plot_trajectory: {self.path}: no data rows")
 
@@ -225,6 +249,47 @@ def mark_range_boundaries(ax, runs, colours):
                               edgecolor="none", alpha=0.8), zorder=5)
 
 
+def unwrapped_track(run):
+    """Longitude and latitude with a NaN break where the track crosses the antimeridian."""
+    xs, ys = [], []
+    for k, (lon, lat) in enumerate(zip(run.longitude, run.latitude)):
+        if k > 0 and abs(lon - run.longitude[k - 1]) > 180.0:
+            xs.append(math.nan)
+            ys.append(math.nan)
+        xs.append(lon)
+        ys.append(lat)
+    return xs, ys
+
+
+GROUND_TRACK = ("ground-track", "Ground track (Earth-fixed)")
+
+
+def draw_ground_track(ax, runs, colours):
+    """Latitude against longitude of the 3-D runs: the pad a star, each stage start a circle
+    with the starting stage's name."""
+    for run, colour in zip(runs, colours):
+        if run.latitude is None:
+            continue
+        xs, ys = unwrapped_track(run)
+        ax.plot(xs, ys, color=colour, linewidth=1.4, label=run.label, zorder=3)
+        ax.plot([run.longitude[0]], [run.latitude[0]], linestyle="none", marker="*",
+                markersize=11, color=colour, markeredgecolor="black", markeredgewidth=0.5,
+                zorder=5)
+        for _, i, name in run.starts[1:]:
+            ax.plot([run.longitude[i]], [run.latitude[i]], linestyle="none", marker="o",
+                    markersize=4, markerfacecolor="white", markeredgecolor=colour,
+                    markeredgewidth=1.0, zorder=4)
+            ax.annotate(name, (run.longitude[i], run.latitude[i]), xytext=(6, -8),
+                        textcoords="offset points", fontsize=7, ha="left", va="center",
+                        color=BOUNDARY_GREY, bbox=dict(boxstyle="square,pad=0.1",
+                                                       facecolor="white", edgecolor="none",
+                                                       alpha=0.8), zorder=5)
+    first = next(run for run in runs if run.latitude is not None)
+    ax.annotate("launch site", (first.longitude[0], first.latitude[0]), xytext=(6, 8),
+                textcoords="offset points", fontsize=7, ha="left", color=BOUNDARY_GREY)
+    style_axes(ax, GROUND_TRACK[1], "Longitude (deg, east positive)", "Latitude (deg)")
+
+
 HEAD_ROOM = 0.18  # fraction of the data's span added above it, for the stage names
 EVENT_UNITS = {"dynamic-pressure": ("kPa", "{:.1f}"), "acceleration": ("g", "{:.2f}")}
 
@@ -320,7 +385,13 @@ def plot(runs, prefix, formats, dpi, separate, title):
     subtitle = final_line(runs)
     written = []
 
-    fig, axes = plt.subplots(3, 2, figsize=(12, 12.5))
+    three_d = any(run.latitude is not None for run in runs)
+    if three_d:
+        fig, axes = plt.subplots(4, 2, figsize=(12, 16.5))
+        draw_ground_track(axes.flat[len(PANELS)], runs, colours)
+        axes.flat[len(PANELS) + 1].axis("off")
+    else:
+        fig, axes = plt.subplots(3, 2, figsize=(12, 12.5))
     for ax, panel in zip(axes.flat, PANELS):
         draw_panel(ax, panel, runs, colours)
     fig.suptitle(title, fontsize=13, fontweight="bold", y=0.985)
@@ -344,6 +415,14 @@ def plot(runs, prefix, formats, dpi, separate, title):
                           bbox_to_anchor=(0.0, 0.0, 1.0, top))
             fig.tight_layout()
             save(fig, f"{prefix}-{panel[0]}", formats, dpi, written)
+            plt.close(fig)
+        if three_d:
+            fig, ax = plt.subplots(figsize=(7.5, 5.2))
+            draw_ground_track(ax, runs, colours)
+            fig.suptitle(title, fontsize=11, fontweight="bold")
+            ax.legend(fontsize=8, loc="best", framealpha=0.9)
+            fig.tight_layout()
+            save(fig, f"{prefix}-{GROUND_TRACK[0]}", formats, dpi, written)
             plt.close(fig)
     return written
 

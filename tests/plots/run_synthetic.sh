@@ -46,6 +46,49 @@ if [ "${#images[@]}" -ne 14 ]; then
 fi
 "$py" "$src/tests/plots/check_images.py" "${images[@]}"
 
+# A 3-D trajectory: the nominal one with the 3-D model's latitude_deg and longitude_deg columns
+# appended (a track eastward from 28.5 deg, across the antimeridian so the break is drawn):
+# plot_trajectory.py adds the ground-track panel, and its own figure with --separate.
+mkdir -p "$work/three-d"
+three_d="import csv, sys; r = csv.reader(open(sys.argv[1])); w = csv.writer(open(sys.argv[2], 'w', newline=''))
+h = next(r); w.writerow(h + ['latitude_deg', 'longitude_deg', 'heading_deg'])
+for k, row in enumerate(r):
+    x = float(row[5]); lon = 175.0 + x / 111.0; lon = lon - 360.0 if lon > 180.0 else lon
+    w.writerow(row + [repr(28.5 - 0.002 * x), repr(lon), '90'])"
+"$py" -c "$three_d" "$work/nominal/trajectory.csv" "$work/three-d/trajectory.csv"
+"$py" "$src/scripts/plot/plot_trajectory.py" "$work/three-d" "$work/nominal" \
+  --out "$work/plots/three-d" --separate > "$work/plots/three-d.list"
+images=()
+while IFS= read -r path; do
+  images+=("$path")
+done < "$work/plots/three-d.list"
+if [ "${#images[@]}" -ne 16 ]; then
+  echo "FAIL: expected 16 images with a 3-D run (8 figures x png, svg), got ${#images[@]}" >&2
+  exit 1
+fi
+if ! grep -q 'three-d-ground-track.png$' "$work/plots/three-d.list"; then
+  echo "FAIL: no ground-track figure for a 3-D trajectory" >&2
+  exit 1
+fi
+"$py" "$src/tests/plots/check_images.py" "${images[@]}"
+
+# The rotation study's figure from a synthetic CSV in `ascent rotation-study`'s form, one
+# azimuth's 3-D flight failed (empty flown cells).
+{
+  printf 'azimuth_deg,planar_inertial_speed_km_s,flown_inertial_speed_km_s,delta_inertial_speed_km_s,'
+  printf 'planar_inertial_flight_path_angle_deg,flown_inertial_flight_path_angle_deg,delta_inertial_flight_path_angle_deg,'
+  printf 'planar_perigee_altitude_km,flown_perigee_altitude_km,delta_perigee_altitude_km,'
+  printf 'planar_apogee_altitude_km,flown_apogee_altitude_km,delta_apogee_altitude_km,'
+  printf 'planar_inclination_deg,flown_inclination_deg,delta_inclination_deg,flown_status\n'
+  printf '0,8.4,8.41,0.01,0,0.1,0.1,80,85,5,300,320,20,90,89,-1,ok\n'
+  printf '90,8.8,8.85,0.05,0,0.2,0.2,90,95,5,700,760,60,28.5,28.5,0,ok\n'
+  printf '270,8.0,,,0,,,-500,,,100,,,151.5,,,"ground impact, t = 100 s"\n'
+} > "$work/rotation-study.csv"
+"$py" "$src/scripts/figures/rotation_study.py" "$work/rotation-study.csv" \
+  --out "$work/plots/rotation-study" > "$work/plots/rotation-study.txt"
+grep -q '^rotation_study: 3 azimuths, largest |delta v| 50.0 m/s at 90 deg$' "$work/plots/rotation-study.txt"
+"$py" "$src/tests/plots/check_images.py" "$work/plots/rotation-study.png" "$work/plots/rotation-study.svg"
+
 "$py" "$src/scripts/figures/fig7.py" \
   "$work/nominal" "$work/lofted" "$work/long-coast/summary.json" \
   --out "$work/plots/fig7" > "$work/plots/fig7.txt"
