@@ -12,6 +12,7 @@ section lies between `<!-- section:NAME -->` and `<!-- /section:NAME -->` and is
   output-fig7    stdout of `scripts/figures/fig7.py` on Runs 1-3 (needs python3-matplotlib)
   output-check   stdout of `ascent check missions/`
   output-study   stdout of `ascent study --repeats 0` (the convergence tables, markdown, no times)
+  output-rotation-study  stdout of `ascent rotation-study --format markdown` (Problem 1, 0-330 deg)
 
 A change to the solver's numbers, the text report or the shipped missions shows up here, and
 the README is regenerated with --write. `--sections output-fig7` (or any names) renders only
@@ -70,12 +71,17 @@ def render_study(ascent, _work):
     return run([ascent, "study", "--repeats", "0"])
 
 
+def render_rotation_study(ascent, _work):
+    return run([ascent, "rotation-study", "--format", "markdown"])
+
+
 # name: (renderer, where it comes from)
 SECTIONS = {
     "output-solve": (render_solve, f"`ascent solve {FIG7_MISSIONS[0]}`"),
     "output-fig7": (render_fig7, "`scripts/figures/fig7.py`"),
     "output-check": (render_check, "`ascent check missions/`"),
     "output-study": (render_study, "`ascent study --repeats 0`"),
+    "output-rotation-study": (render_rotation_study, "`ascent rotation-study --format markdown`"),
 }
 
 

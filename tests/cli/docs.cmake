@@ -3,7 +3,7 @@
 # docs.mission_format       README's mission-format section == what schemas/mission.schema.json renders to;
 #                           on failure it prints the diff and the command that regenerates the section.
 # docs.mission_format_tool  the generator itself: every schema key gets a row, --check catches a change.
-# docs.readme_outputs       the outputs the README quotes (solve Problem 1, check, study) == real runs.
+# docs.readme_outputs       the outputs the README quotes (solve Problem 1, check, study, rotation-study) == real runs.
 # docs.readme_outputs_fig7  the same for fig7.py's output, the one that needs matplotlib.
 # docs.readme               first screen, sections, links and images, the example mission solves and checks.
 # docs.images               scripts/docs/make_images.sh draws every image the README embeds, each small.
@@ -19,7 +19,8 @@ add_test(NAME docs.mission_format_tool
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/test_mission_format.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.readme_outputs
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs/readme_outputs.py $<TARGET_FILE:ascent> --check
-          --readme ${PROJECT_SOURCE_DIR}/README.md --sections output-solve output-check output-study)
+          --readme ${PROJECT_SOURCE_DIR}/README.md --sections output-solve output-check output-study
+          output-rotation-study)
 add_test(NAME docs.readme_outputs_fig7
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs/readme_outputs.py $<TARGET_FILE:ascent> --check
           --readme ${PROJECT_SOURCE_DIR}/README.md --sections output-fig7)

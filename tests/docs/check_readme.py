@@ -37,7 +37,8 @@ FIRST_SCREEN = [
     "bash scripts/setup.sh && ctest --test-dir build --output-on-failure -j2",
 ]
 TEAM_SECTIONS = ["sweeps", "failures", "injection", "accuracy", "performance"]
-GENERATED_SECTIONS = ["mission-format", "output-solve", "output-fig7", "output-check"]
+GENERATED_SECTIONS = ["mission-format", "output-solve", "output-fig7", "output-check",
+                      "output-rotation-study"]
 MAX_IMAGE_BYTES = 300_000
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
