@@ -59,7 +59,8 @@ ANNOTATIONS = {"description", "title", "default", "$comment", "examples", "$sche
 HANDLED = ANNOTATIONS | {
     "type", "properties", "required", "additionalProperties", "propertyNames", "items", "$ref",
     "allOf", "oneOf", "anyOf", "enum", "const", "not", "pattern", "minimum", "maximum",
-    "exclusiveMinimum", "exclusiveMaximum", "minLength", "maxLength", "minItems", "maxItems"}
+    "exclusiveMinimum", "exclusiveMaximum", "minLength", "maxLength", "minItems", "maxItems",
+    "additionalItems"}
 
 UNIT_TAIL = re.compile(r" \?\((?P<units>[^()]*)\)\$$")
 
@@ -388,6 +389,9 @@ class Describer:
                     not is_map(self.schema.resolve(items)) and not count:
                 return "list of " + self.link(self.schema.resolve(items)).replace(
                     "mapping:", "mappings:", 1)
+            if isinstance(items, list):  # a tuple: [time, angle]
+                of = "[" + "; ".join(self.describe(item) for item in items) + "]"
+                return f"list of {count}{of}" if count else f"list (each: {of})"
             of = self.describe(items) if isinstance(items, dict) else "anything"
             return f"list of {count}(each: {of})" if count else f"list (each: {of})"
         if kind == "string" and "pattern" in node:

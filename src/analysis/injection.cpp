@@ -11,7 +11,7 @@ namespace ascent {
 Injection injection_at(const InjectionSite& site, const StateRecord& final, double launch_azimuth_rad) {
   const InertialInjection inertial =
       inertial_injection(final.speed_m_s, final.flight_path_angle_rad, launch_azimuth_rad, site.latitude_rad,
-                         site.earth_radius_m, site.rotation_altitude_m);
+                         site.earth_radius_m, site.rotation_altitude_m, site.rotation_rate_rad_s);
   const OrbitElements orbit =
       orbit_from_state(site.gravitational_parameter_m3_s2, site.earth_radius_m + final.altitude_m, inertial.speed_m_s,
                        inertial.flight_path_angle_rad, site.earth_radius_m);

@@ -4,6 +4,7 @@
 // report's hand work after a run: Eq. (25)-(26) by hand, Fig. 3 read for the apogee.
 #pragma once
 
+#include "analysis/earth_rotation.h"
 #include "base/injection_record.h"
 #include "base/state_record.h"
 
@@ -15,6 +16,7 @@ struct InjectionSite {
   double rotation_altitude_m = 0.0;   // y1: v0 = omega_E (R + y1) cos L0
   double gravitational_parameter_m3_s2 = 0.0;
   double earth_radius_m = 0.0;
+  double rotation_rate_rad_s = kEarthRotationRate_rad_s;  // omega_E: environment.rotation_rate
 };
 
 // `final` is the stationary-Earth state at injection (speed v', flight-path angle psi, altitude);

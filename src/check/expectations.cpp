@@ -54,7 +54,7 @@ void compare_fields(std::vector<ValueCheck>& checks, const std::string& prefix,
   }
 }
 
-// The six values an ExpectedState may name.
+// The values an ExpectedState may name; the 3-D model's are NaN in a planar flight.
 using StateField = ExpectedField<ExpectedState, StateRecord>;
 constexpr StateField state_fields[] = {
     {"time", "s", &ExpectedState::time, &StateRecord::time_s},
@@ -63,6 +63,11 @@ constexpr StateField state_fields[] = {
     {"altitude", "m", &ExpectedState::altitude, &StateRecord::altitude_m},
     {"range", "m", &ExpectedState::range, &StateRecord::range_m},
     {"mass", "kg", &ExpectedState::mass, &StateRecord::mass_kg},
+    {"latitude", "rad", &ExpectedState::latitude, &StateRecord::latitude_rad},
+    {"longitude", "rad", &ExpectedState::longitude, &StateRecord::longitude_rad},
+    {"heading", "rad", &ExpectedState::heading, &StateRecord::heading_rad},
+    {"crossrange", "m", &ExpectedState::crossrange, &StateRecord::crossrange_m},
+    {"inertial_speed", "m/s", &ExpectedState::inertial_speed, &StateRecord::inertial_speed_m_s},
 };
 
 void compare_state(std::vector<ValueCheck>& checks, const std::string& prefix, const ExpectedState& expected,
@@ -83,6 +88,9 @@ constexpr InjectionField injection_fields[] = {
     {"perigee_altitude", "m", &ExpectedInjection::perigee_altitude, &Injection::perigee_altitude_m},
     {"apogee_altitude", "m", &ExpectedInjection::apogee_altitude, &Injection::apogee_altitude_m},
     {"period", "s", &ExpectedInjection::period, &Injection::period_s},
+    {"raan", "rad", &ExpectedInjection::raan, &Injection::raan_rad},
+    {"argument_of_perigee", "rad", &ExpectedInjection::argument_of_perigee, &Injection::argument_of_perigee_rad},
+    {"true_anomaly", "rad", &ExpectedInjection::true_anomaly, &Injection::true_anomaly_rad},
 };
 
 // Against the summary's `injection`, the first launch azimuth's.
@@ -203,7 +211,11 @@ std::string describe(const ExpectationResult& result) {
   const char* report_unit = in_report_units(worst.unit.c_str(), 0.0).unit;
   const std::string unit = *report_unit ? std::string(" ") + report_unit : "";
   // Shortest round-trip for got and expected: a miss in the last digits must stay visible.
-  const std::string got = worst.present ? fmt::format("{}{}", shown(worst.got), unit) : "nothing (not in the summary)";
+  // A NaN is a value the flight leaves undefined (a planar flight's heading, a circular orbit's
+  // argument of perigee), never a number to compare.
+  const std::string got = !worst.present            ? "nothing (not in the summary)"
+                          : std::isnan(worst.got) ? "undefined (NaN)"
+                                                  : fmt::format("{}{}", shown(worst.got), unit);
   std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", worst.what, got, shown(worst.expected.value), unit,
                                  significant(shown(worst.allowed), 3), unit);
   if (worst.present && std::isfinite(worst.got)) {

@@ -30,6 +30,7 @@ class Binder {
     m.source = source;
     m.name = root_.text("name");
     m.description = root_.text("description");
+    m.flight.model = value_named(flight_model_choices(), root_.block("flight").text("model"));
     m.environment = environment(root_.block("environment"), source);
     m.integrator = bind_integrator(root_.block("integrator"));
     m.launch = bind_launch(root_.block("launch"));
@@ -69,7 +70,23 @@ class Binder {
     // them once every stage is bound.
     bind_numbers(r, *mission_block().field("stages")->block, &s);
     if (r.member("tilt")) bind_numbers(r.block("tilt"), *mission_block().field("stages")->block->field("tilt")->block, &s.tilt.emplace());
+    if (const Checked* attitude = r.member("attitude")) s.attitude = this->attitude(*attitude);
     return s;
+  }
+
+  // The walker checked each node as a [time, angle] pair of quantities.
+  static std::vector<AttitudeNode> nodes(const Checked* table) {
+    std::vector<AttitudeNode> out;
+    if (table == nullptr) return out;
+    for (const Checked& node : table->items) out.push_back({node.items.at(0).number, node.items.at(1).number});
+    return out;
+  }
+
+  static AttitudeSettings attitude(const Checked& checked) {
+    AttitudeSettings a;
+    a.pitch = nodes(checked.member("pitch"));
+    a.heading = nodes(checked.member("heading"));
+    return a;
   }
 
   std::string stage_ids() const {
@@ -104,6 +121,7 @@ class Binder {
     LaunchSiteSettings s;
     bind_numbers(r, *mission_block().field("launch_site")->block, &s);
     const Checked& azimuth = *r.member("azimuth");
+    s.azimuths_rad.clear();  // bind_numbers wrote the one-azimuth form's number; the form decides below
     if (azimuth.type == Checked::Type::number) {
       s.azimuth_form = AzimuthForm::value;
       s.azimuths_rad = {azimuth.number};

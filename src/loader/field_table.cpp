@@ -155,14 +155,11 @@ bool is_stage_id(std::string_view s) {
 }
 constexpr std::string_view kStageIdPattern = "^[a-z][a-z0-9_]*$";
 
-// STAGE_ID.SUFFIX with SUFFIX one of varied_fields().
+// STAGE_ID.SUFFIX with SUFFIX one of varied_fields() (a node's with its number).
 bool is_vary_path(std::string_view s) {
   const auto dot = s.find('.');
   if (dot == std::string_view::npos || !is_stage_id(s.substr(0, dot))) return false;
-  for (const auto& v : varied_fields()) {
-    if (s.substr(dot + 1) == v.suffix) return true;
-  }
-  return false;
+  return varied_parameter_of(s.substr(dot + 1)).has_value();
 }
 
 std::string vary_pattern() {
@@ -173,6 +170,7 @@ std::string vary_pattern() {
       if (c == '.') alternatives += '\\';
       alternatives += c;
     }
+    if (v.by_node) alternatives += "\\.[1-9][0-9]{0,8}";
   }
   return "^[a-z][a-z0-9_]*\\.(" + alternatives + ")$";
 }
@@ -182,8 +180,9 @@ std::string vary_words() {
   for (const auto& v : varied_fields()) {
     if (!suffixes.empty()) suffixes += ", ";
     suffixes += v.suffix;
+    if (v.by_node) suffixes += ".N";
   }
-  return "STAGE_ID.FIELD with FIELD one of " + suffixes;
+  return "STAGE_ID.FIELD with FIELD one of " + suffixes + " (N from 1)";
 }
 
 FieldSpec stage_reference(std::string_view key, std::string_view description) {
@@ -219,6 +218,54 @@ const BlockSpec& tilt_block() {
               .required()
               .bounded(Bound::positive)
               .binds<&TiltSettings::duration_s>(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& attitude_node_block() {
+  static const BlockSpec spec{
+      "attitude_node", "an attitude node", "attitude nodes",
+      "[time, angle]: the angle at this time of the stage.",
+      {
+          quantity("time", Kind::time, "The node's stage time, 0 or more; a table's times strictly increase.")
+              .bounded(Bound::non_negative)
+              .binds<&AttitudeNode::time_s>(),
+          quantity("angle", Kind::angle, "The angle at that time, as written (no wrapping).")
+              .bounded(Bound::finite)
+              .binds<&AttitudeNode::angle_rad>(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+// Two or more [time, angle] nodes; the path of node N (from 1) names its angle.
+FieldSpec node_table(std::string_view key, std::string_view description) {
+  FieldSpec f;
+  f.key = key;
+  f.type = FieldType::node_table;
+  f.block = &attitude_node_block();
+  f.min_items = 2;
+  f.description = description;
+  return f;
+}
+
+const BlockSpec& attitude_block() {
+  static const BlockSpec spec{
+      "attitude", "an attitude program", "attitude programs",
+      "flight: rotating_earth only, instead of tilt: the body axis's elevation above the local horizontal (pitch) and "
+      "the azimuth of its horizontal part from north through east (heading), each linear in stage time between "
+      "nodes and constant outside them. Node times are stage times; they do not move when duration varies, and "
+      "nodes past the stage's end are unused.",
+      {
+          node_table("pitch", "[[time, angle], ...]: the elevation theta of the body axis; node N's angle is the path "
+                              "STAGE_ID.attitude.pitch.N.")
+              .required()
+              .binds<&AttitudeSettings::pitch>(),
+          node_table("heading", "[[time, angle], ...]: the azimuth beta of the body axis; node N's angle is the path "
+                                "STAGE_ID.attitude.heading.N.")
+              .defaults_by("the launch azimuth throughout")
+              .binds<&AttitudeSettings::heading>(),
       },
       {}, {}, {}};
   return spec;
@@ -286,6 +333,10 @@ const BlockSpec& stage_block() {
             block("tilt", tilt_block(), "The tilt program of Eq. (18); absent: alpha = 0 (a gravity turn).")
                 .defaults_by("none (alpha = 0)")
                 .binds<&StageSettings::tilt>(),
+            block("attitude", attitude_block(), "flight: rotating_earth only: the body axis by tables of pitch and "
+                                                "heading, instead of tilt.")
+                .defaults_by("none (steered by tilt, or alpha = 0)")
+                .binds<&StageSettings::attitude>(),
         },
         {}, {}, "id"};
   }();
@@ -369,6 +420,20 @@ const BlockSpec& vehicle_block() {
           block_list("stages", vehicle_stage_block(), 1, "The vehicle's stages, bottom (first to burn) to top.")
               .required()
               .binds<&VehicleSettings::stages>(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& flight_block() {
+  static const BlockSpec spec{
+      "flight", "the flight model", "flight models",
+      "Which equations fly the mission.",
+      {
+          choice("model", flight_model_choices(),
+                 "planar: the report's Eq. (16)-(20) over a stationary Earth; rotating_earth: a point mass in three "
+                 "dimensions over a rotating spherical Earth (needs a launch_site).")
+              .defaults_to_text("planar"),
       },
       {}, {}, {}};
   return spec;
@@ -472,6 +537,19 @@ const BlockSpec& environment_block() {
               .defaults_to(101325.0)
               .bounded(Bound::positive)
               .binds<&EnvironmentSettings::sea_level_pressure_pa>(),
+          quantity("rotation_rate", Kind::angular_rate,
+                   "omega_E, the Earth's rotation: Eq. (25)-(26) after a planar flight, the rotating Earth of "
+                   "flight: rotating_earth; 0 is allowed.")
+              .defaults_to(7.292116e-5)
+              .bounded(Bound::non_negative)
+              .binds<&EnvironmentSettings::rotation_rate_rad_s>()
+              .of_3d(),
+          quantity("j2", Kind::dimensionless, "flight: rotating_earth: J2, the gravity field's oblateness term; 0: a "
+                                              "spherical field.")
+              .defaults_to(0.0)
+              .bounded(Bound::non_negative)
+              .binds<&EnvironmentSettings::j2>()
+              .of_3d(),
           model("atmosphere", atmosphere_choices(), {&exponential_atmosphere_block(), &table_atmosphere_block()},
                 "rally6: Table 1 of the report; vacuum: no air; us1976: the U.S. Standard Atmosphere 1976 (0-86 km, "
                 "isothermal above); or a mapping {model: exponential, density, scale_height} or {model: table, "
@@ -552,6 +630,13 @@ const BlockSpec& launch_block() {
   return spec;
 }
 
+// "1e-06 rad"; a dimensionless goal's (eccentricity) has no unit to name.
+std::string default_tolerance_words(const GoalSpec& g) {
+  const auto& units = units::info(g.unit).units;
+  if (units.empty()) return fmt::format("{}", g.default_tolerance);
+  return fmt::format("{} {}", g.default_tolerance, units.front().name);
+}
+
 // goal_tolerance for several goals: one per goal key, each of that goal's kind.
 const BlockSpec& goal_tolerances_block() {
   static const BlockSpec spec = [] {
@@ -560,7 +645,7 @@ const BlockSpec& goal_tolerances_block() {
     static std::vector<std::string> default_words;
     default_words.reserve(goals().size());
     for (const auto& g : goals()) {
-      default_words.push_back(fmt::format("{} {}", g.default_tolerance, units::info(g.unit).units.front().name));
+      default_words.push_back(default_tolerance_words(g));
       fields.push_back(quantity(g.key, g.unit, "How well this goal must hold.").defaults_by(default_words.back()));
     }
     return BlockSpec{"goal_tolerances", "goal tolerances", "goal tolerances",
@@ -605,7 +690,7 @@ const BlockSpec& target_block() {
       goal_keys.push_back(g.key);
       fields.push_back(quantity(g.key, g.unit, "A goal: this component of the state at the end of `at`."));
       if (!tolerance_words.empty()) tolerance_words += ", ";
-      tolerance_words += fmt::format("{} {} for {}", g.default_tolerance, units::info(g.unit).units.front().name, g.key);
+      tolerance_words += default_tolerance_words(g) + " for " + std::string(g.key);
     }
     FieldSpec one_tolerance = quantity_of("tolerance", KindFrom::varied_value,
                                           "EPS: converged when |x_next - x| < tolerance; of the varied value's kind, "
@@ -752,21 +837,42 @@ const BlockSpec& launch_site_block() {
     FieldSpec one = quantity("azimuth", Kind::angle, "One launch azimuth.");
     FieldSpec list = quantity_list_of(one, 0, "Several launch azimuths, in order.");
     FieldSpec range = block("azimuth", azimuth_range_block(), "A range of launch azimuths.");
+    FieldSpec azimuth = either("azimuth", {std::move(one), std::move(list), std::move(range)},
+                               "a0, the launch azimuth from north through east: one, a list, or a range {from, to, "
+                               "step}; the first is the summary's `injection`, every one a row of "
+                               "injection-table.csv. flight: rotating_earth flies one.");
+    // One azimuth is a number of the mission (launch_site.azimuth, for --set and --vary); a list
+    // or a range is not.
+    azimuth.unit = Kind::angle;
+    azimuth.number.get = [](const void* b) { return static_cast<const LaunchSiteSettings*>(b)->azimuths_rad.front(); };
+    azimuth.number.set = [](void* b, double v) {
+      auto* site = static_cast<LaunchSiteSettings*>(b);
+      if (site->azimuth_form == AzimuthForm::value) site->azimuths_rad.assign(1, v);
+    };
+    azimuth.number.present = [](const void* b) {
+      const auto* site = static_cast<const LaunchSiteSettings*>(b);
+      return site->azimuth_form == AzimuthForm::value && site->azimuths_rad.size() == 1;
+    };
     return BlockSpec{
         "launch_site", "a launch site", "launch sites",
         "Where the flight starts on the rotating Earth: the final state corrected for the rotation (Eq. 25-26) and "
         "the orbit it enters, in the summary's `injection` and injection-table.csv.",
         {
-            quantity("latitude", Kind::angle, "L0, the launch latitude, -90 deg to 90 deg.")
+            quantity("latitude", Kind::angle, "L0, the launch latitude (geocentric), -90 deg to 90 deg; with "
+                                              "flight: rotating_earth strictly between.")
                 .required()
                 // 1e-15 forgives the rounding of 90 deg to radians.
                 .within(-M_PI / 2 * (1 + 1e-15), M_PI / 2 * (1 + 1e-15), false, "a latitude from -90 deg to 90 deg")
                 .binds<&LaunchSiteSettings::latitude_rad>(),
-            either("azimuth", {std::move(one), std::move(list), std::move(range)},
-                   "a0, the launch azimuth from north through east: one, a list, or a range {from, to, step}; "
-                   "the first is the summary's `injection`, every one a row of injection-table.csv.")
-                .required(),
-            stage_reference("rotation_stage", "y1 of Eq. (25) is the altitude at the END of this stage.")
+            quantity("longitude", Kind::angle, "flight: rotating_earth: the pad's longitude, east positive, -180 deg "
+                                               "to 180 deg.")
+                .defaults_to(0.0)
+                .within(-M_PI * (1 + 1e-15), M_PI * (1 + 1e-15), false, "a longitude from -180 deg to 180 deg")
+                .binds<&LaunchSiteSettings::longitude_rad>()
+                .of_3d(),
+            std::move(azimuth).required(),
+            stage_reference("rotation_stage", "Planar flight only: y1 of Eq. (25) is the altitude at the END of this "
+                                              "stage (flight: rotating_earth flies the rotation instead).")
                 .defaults_by("the first stage"),
         },
         {}, {}, {}};
@@ -789,6 +895,10 @@ const BlockSpec& mission_block() {
         {
             std::move(name).required(),
             text("description", "a string", "Free text.").defaults_to_text(""),
+            block("flight", flight_block(), "The flight model.")
+                .defaults_by("planar")
+                .binds<&MissionSettings::flight>()
+                .of_3d(),
             block("environment", environment_block(), "The Earth model.")
                 .defaults_by("the report's")
                 .binds<&MissionSettings::environment>(),
@@ -820,9 +930,9 @@ const BlockSpec& mission_block() {
 }
 
 const std::vector<std::string_view>& section_names() {
-  static const std::vector<std::string_view> names = {"name",   "description", "environment", "integrator", "stages",
-                                                      "targets", "expect",     "launch",      "launch_site", "vehicle",
-                                                      "capability"};
+  static const std::vector<std::string_view> names = {"name",    "description", "flight",      "environment",
+                                                      "integrator", "stages",    "targets",     "expect",
+                                                      "launch",  "launch_site", "vehicle",     "capability"};
   return names;
 }
 
@@ -853,6 +963,12 @@ const std::vector<Choice<bool>>& status_choices() {
   return choices;
 }
 
+const std::vector<Choice<FlightModel>>& flight_model_choices() {
+  static const std::vector<Choice<FlightModel>> choices = {{"planar", FlightModel::planar},
+                                                           {"rotating_earth", FlightModel::rotating_earth}};
+  return choices;
+}
+
 const std::vector<VariedField>& varied_fields() {
   static const std::vector<VariedField> fields = {
       {"duration", StageField::duration},
@@ -864,8 +980,46 @@ const std::vector<VariedField>& varied_fields() {
       {"tilt.amplitude", StageField::tilt_amplitude},
       {"tilt.start", StageField::tilt_start},
       {"tilt.duration", StageField::tilt_duration},
+      {"attitude.pitch", StageField::attitude_pitch, true},
+      {"attitude.heading", StageField::attitude_heading, true},
   };
   return fields;
+}
+
+std::string varied_path_suffix(const StageParameter& parameter) {
+  const std::string_view suffix = varied_suffix(parameter.field);
+  for (const auto& v : varied_fields()) {
+    if (v.field == parameter.field && v.by_node) return fmt::format("{}.{}", suffix, parameter.node + 1);
+  }
+  return std::string(suffix);
+}
+
+namespace {
+// N of ".N" from 1, written without a sign or leading zeros (as paths are named).
+std::optional<std::size_t> node_number(std::string_view text) {
+  if (text.empty() || text.size() > 9 || text.front() < '1' || text.front() > '9') return std::nullopt;
+  std::size_t n = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    n = n * 10 + static_cast<std::size_t>(c - '0');
+  }
+  return n;
+}
+}  // namespace
+
+std::optional<StageParameter> varied_parameter_of(std::string_view suffix) {
+  for (const auto& v : varied_fields()) {
+    if (!v.by_node) {
+      if (suffix == v.suffix) return StageParameter{0, v.field, 0};
+      continue;
+    }
+    if (suffix.size() <= v.suffix.size() + 1 || suffix.substr(0, v.suffix.size()) != v.suffix ||
+        suffix[v.suffix.size()] != '.') {
+      continue;
+    }
+    if (const auto n = node_number(suffix.substr(v.suffix.size() + 1))) return StageParameter{0, v.field, *n - 1};
+  }
+  return std::nullopt;
 }
 
 std::string_view varied_suffix(StageField field) {
@@ -879,6 +1033,7 @@ units::Kind varied_kind(StageField field) {
   // The kind is the stage (or tilt) field's own, so it is declared only once, above.
   std::string_view suffix = varied_suffix(field);
   const BlockSpec* spec = &stage_block();
+  if (suffix.substr(0, 9) == "attitude.") return attitude_node_block().field("angle")->unit;
   if (suffix.substr(0, 5) == "tilt.") {
     spec = &tilt_block();
     suffix.remove_prefix(5);
@@ -962,6 +1117,11 @@ const std::vector<StateKeySpec>& state_keys() {
       {"altitude", Kind::length, &ExpectedState::altitude},
       {"range", Kind::length, &ExpectedState::range},
       {"mass", Kind::mass, &ExpectedState::mass},
+      {"latitude", Kind::angle, &ExpectedState::latitude},
+      {"longitude", Kind::angle, &ExpectedState::longitude},
+      {"heading", Kind::angle, &ExpectedState::heading},
+      {"crossrange", Kind::length, &ExpectedState::crossrange},
+      {"inertial_speed", Kind::speed, &ExpectedState::inertial_speed},
   };
   return keys;
 }
@@ -984,6 +1144,9 @@ const std::vector<InjectionKeySpec>& injection_keys() {
       {"perigee_altitude", Kind::length, &ExpectedInjection::perigee_altitude},
       {"apogee_altitude", Kind::length, &ExpectedInjection::apogee_altitude},
       {"period", Kind::time, &ExpectedInjection::period},
+      {"raan", Kind::angle, &ExpectedInjection::raan},
+      {"argument_of_perigee", Kind::angle, &ExpectedInjection::argument_of_perigee},
+      {"true_anomaly", Kind::angle, &ExpectedInjection::true_anomaly},
   };
   return keys;
 }
@@ -1107,6 +1270,10 @@ std::string expected_text(const FieldSpec& field) {
       return fmt::format("a mapping from {} to {}", field.noun, expected_text(*field.block));
     case FieldType::boolean:
       return "true or false";
+    case FieldType::node_table:
+      return fmt::format("a list of {} or more [{}, {}] pairs: {} and {}", field.min_items, field.block->fields[0].key,
+                         field.block->fields[1].key, units::expected_text(field.block->fields[0].unit),
+                         units::expected_text(field.block->fields[1].unit));
     case FieldType::model: {
       std::string out = "one of";
       for (std::size_t i = 0; i < field.choices.size(); ++i) out += (i ? ", " : " ") + std::string(field.choices[i]);

@@ -33,6 +33,8 @@ enum class FieldType {
                   // list or a mapping; at most one alternative of each shape
   boolean,        // true or false (YAML 1.2: not yes/no/on/off)
   model,          // one of `choices`, or a mapping whose `model` key names one of `variants`
+  node_table,     // a list of `min_items` or more [time, angle] pairs; `block` names the pair's two
+                  // fields (its first the time, its second the angle, the one a path names)
 };
 
 // Where a quantity's kind comes from. Most fields fix it; a target's guesses and tolerance (and
@@ -73,7 +75,7 @@ struct FieldSpec {
   std::size_t max_length = 0;                     // text; 0: no limit
   std::vector<std::string_view> excluded;         // text: values the pattern lets through but may not be
   std::vector<std::string_view> choices;          // choice
-  std::size_t min_items = 0;                      // block_list
+  std::size_t min_items = 0;                      // block_list, node_table
   const BlockSpec* block = nullptr;               // block, block_list, block_map
   std::vector<FieldSpec> alternatives;            // either
   // model: the mappings, each a block whose first field is `model`, a choice of its one name.
@@ -84,7 +86,10 @@ struct FieldSpec {
   bool exclusive = false;
   std::string_view bound_words;     // Bound::within: "a tolerance from 1e-14 to 1e-2"
   NumberAccess number;        // quantity, integer: the settings member it binds to (null: bound by hand)
-  BlockAccess settings;       // block, block_list: the settings struct(s) its fields bind into
+  BlockAccess settings;       // block, block_list, node_table: the settings struct(s) its fields bind into
+  // A key of the 3-D model: a planar mission's resolved file leaves it out while it holds its
+  // default, so the files of planar missions read as they did before the 3-D model.
+  bool three_d = false;
 
   FieldSpec&& required() && {
     is_required = true;
@@ -104,6 +109,10 @@ struct FieldSpec {
   }
   FieldSpec&& defaults_to_boolean(bool value) && {
     default_boolean = value;
+    return std::move(*this);
+  }
+  FieldSpec&& of_3d() && {
+    three_d = true;
     return std::move(*this);
   }
   FieldSpec&& defaults_by(std::string_view words) && {
@@ -161,12 +170,17 @@ const std::vector<std::string_view>& section_names();
 
 // The stage values a target may vary, as paths write them after "STAGE_ID.".
 struct VariedField {
-  std::string_view suffix;  // "duration", "tilt.amplitude"
+  std::string_view suffix;  // "duration", "tilt.amplitude", "attitude.pitch"
   StageField field;
+  bool by_node = false;     // the suffix is followed by ".N", a node of a table counted from 1
 };
 const std::vector<VariedField>& varied_fields();
 units::Kind varied_kind(StageField field);
 std::string_view varied_suffix(StageField field);
+// The suffix of a path to `parameter`: "tilt.amplitude", "attitude.pitch.3".
+std::string varied_path_suffix(const StageParameter& parameter);
+// The stage value a path's suffix after "STAGE_ID." names (its stage_index left 0), if any.
+std::optional<StageParameter> varied_parameter_of(std::string_view suffix);
 
 // The names a choice field takes, each with the settings value it binds to: the table's choices
 // and binding both read these, so a name cannot be offered without meaning something.
@@ -179,6 +193,7 @@ const std::vector<Choice<AtmosphereModel>>& atmosphere_choices();
 const std::vector<Choice<AerodynamicsModel>>& aerodynamics_choices();
 const std::vector<Choice<IntegratorMethod>>& integrator_choices();
 const std::vector<Choice<bool>>& status_choices();  // expect.status: true when a failure is expected
+const std::vector<Choice<FlightModel>>& flight_model_choices();
 
 // A choice's value by its name (the walker lets only the table's names through), and back.
 template <class Value>

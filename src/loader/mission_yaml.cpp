@@ -97,6 +97,14 @@ std::string scalar_text(const Checked& c) {
 
 bool is_scalar(const Checked& c) { return c.type != Checked::Type::block && c.type != Checked::Type::list; }
 
+// A scalar, or a list of them (an attitude table's nodes are lists of two), in flow style.
+std::string flow_text(const Checked& c) {
+  if (c.type != Checked::Type::list) return scalar_text(c);
+  std::string items;
+  for (const Checked& item : c.items) items += (items.empty() ? "" : ", ") + flow_text(item);
+  return "[" + items + "]";
+}
+
 class YamlWriter {
  public:
   // The members of `c` at `indent`, in the order of `spec`'s fields.
@@ -154,9 +162,7 @@ class YamlWriter {
     if (value.type == Checked::Type::list) {
       if (field.type != FieldType::block_list) {
         // A list of numbers or words on one line, as the missions write their guesses.
-        std::string items;
-        for (const Checked& item : value.items) items += (items.empty() ? "" : ", ") + scalar_text(item);
-        return line(indent, head + " [" + items + "]");
+        return line(indent, head + " " + flow_text(value));
       }
       line(indent, head);
       for (const Checked& item : value.items) list_item(item, *field.block, indent + 2);

@@ -29,6 +29,15 @@ void collect(const BlockSpec& spec, void* block, const std::string& path, std::v
     }
     if (field.settings.count == nullptr) continue;
     const std::size_t n = field.settings.count(block);
+    if (field.type == FieldType::node_table) {
+      // Node N's path is the table's and N: it names the node's angle (its time is no path).
+      for (std::size_t i = 0; i < n; ++i) {
+        route.push_back({&field, i});
+        out.push_back({list_item_path(join(path, field.key), nullptr, i), route, &field.block->fields[1]});
+        route.pop_back();
+      }
+      continue;
+    }
     for (std::size_t i = 0; i < n; ++i) {
       void* item = field.settings.item(block, i);
       std::string item_path = join(path, field.key);

@@ -123,6 +123,13 @@ std::string settings_out_of_range(const MissionSettings& mission) {
       }
     }
   }
+  // The table's latitude bound admits the poles, where Eq. (25)-(26) still hold; the 3-D model's
+  // local frame (east, north) does not exist there.
+  if (mission.flight.model == FlightModel::rotating_earth && mission.launch_site &&
+      !(std::fabs(mission.launch_site->latitude_rad) < M_PI / 2)) {
+    return fmt::format("launch_site.latitude {} rad is not a latitude between -90 deg and 90 deg, both excluded",
+                       mission.launch_site->latitude_rad);
+  }
   // A target's numbers are bound by hand (target_binding.cpp): their forms span several keys.
   for (std::size_t k = 0; k < mission.targets.size(); ++k) {
     const TargetSettings& t = mission.targets[k];

@@ -56,11 +56,17 @@ Checked block(std::vector<std::pair<std::string, Checked>> members) {
   return c;
 }
 
+// A 3-D key at its default, in a planar mission: left out, so planar files read as before.
+bool left_out(const FieldSpec& f, double value, bool planar) {
+  return planar && f.three_d && f.default_number && value == *f.default_number;
+}
+
 // Every number the table binds in `block` (the settings struct of `spec`) that it has.
-void add_numbers(Checked& c, const BlockSpec& spec, const void* block) {
+void add_numbers(Checked& c, const BlockSpec& spec, const void* block, bool planar = false) {
   for (const FieldSpec& f : spec.fields) {
     if (f.number.get == nullptr || !f.number.present(block)) continue;
     const double value = f.number.get(block);
+    if (left_out(f, value, planar)) continue;
     c.members.emplace_back(f.key, f.type == FieldType::integer ? integer(static_cast<std::int64_t>(value)) : number(value));
   }
 }
@@ -82,6 +88,18 @@ Checked expected_state(const ExpectedState& state) {
   return c;
 }
 
+Checked nodes(const std::vector<AttitudeNode>& table) {
+  std::vector<Checked> items;
+  for (const AttitudeNode& n : table) items.push_back(list({number(n.time_s), number(n.angle_rad)}));
+  return list(std::move(items));
+}
+
+Checked attitude(const AttitudeSettings& a) {
+  Checked c = block({{"pitch", nodes(a.pitch)}});
+  if (!a.heading.empty()) c.members.emplace_back("heading", nodes(a.heading));
+  return c;
+}
+
 Checked stage(const StageSettings& s) {
   Checked c = block({{"id", text(s.id)}});
   add_numbers(c, spec_of("stages"), &s);
@@ -90,6 +108,7 @@ Checked stage(const StageSettings& s) {
     add_numbers(tilt, *spec_of("stages").field("tilt")->block, &*s.tilt);
     c.members.emplace_back("tilt", std::move(tilt));
   }
+  if (s.attitude) c.members.emplace_back("attitude", attitude(*s.attitude));
   return c;
 }
 
@@ -98,7 +117,7 @@ Checked stage(const StageSettings& s) {
 Checked target(const TargetSettings& t, const MissionSettings& m) {
   std::vector<Checked> paths, starts, tolerances;
   for (const TargetVariable& v : t.vary) {
-    paths.push_back(text(m.stages.at(v.parameter.stage_index).id + "." + std::string(loader::varied_suffix(v.parameter.field))));
+    paths.push_back(text(m.stages.at(v.parameter.stage_index).id + "." + loader::varied_path_suffix(v.parameter)));
     starts.push_back(number(v.start));
     tolerances.push_back(number(v.tolerance));
   }
@@ -136,10 +155,16 @@ Checked expected_target(const ExpectedTarget& e, const TargetSettings& t) {
   return c;
 }
 
+// One azimuth is a number of the table (add_numbers writes it); a list or a range is written here.
 Checked launch_site(const LaunchSiteSettings& s, const MissionSettings& m) {
+  const bool planar = m.flight.model == FlightModel::planar;
+  Checked c = block({});
+  // rotating_earth flies the rotation: a rotation_stage there is an input error.
+  if (planar) c.members.emplace_back("rotation_stage", text(m.stages.at(s.rotation_stage_index).id));
+  add_numbers(c, spec_of("launch_site"), &s, planar);
   Checked azimuth;
   switch (s.azimuth_form) {
-    case AzimuthForm::value: azimuth = number(s.azimuths_rad.front()); break;
+    case AzimuthForm::value: return c;
     case AzimuthForm::list: {
       std::vector<Checked> items;
       for (double a : s.azimuths_rad) items.push_back(number(a));
@@ -150,8 +175,7 @@ Checked launch_site(const LaunchSiteSettings& s, const MissionSettings& m) {
       azimuth = block({{"from", number(s.azimuth_from_rad)}, {"to", number(s.azimuth_to_rad)}, {"step", number(s.azimuth_step_rad)}});
       break;
   }
-  Checked c = block({{"azimuth", std::move(azimuth)}, {"rotation_stage", text(m.stages.at(s.rotation_stage_index).id)}});
-  add_numbers(c, spec_of("launch_site"), &s);
+  c.members.emplace_back("azimuth", std::move(azimuth));
   return c;
 }
 
@@ -258,9 +282,9 @@ Checked launch(const LaunchSettings& s) {
   return c;
 }
 
-Checked environment(const EnvironmentSettings& env) {
+Checked environment(const EnvironmentSettings& env, bool planar) {
   Checked c = block({{"atmosphere", atmosphere(env)}, {"aerodynamics", aerodynamics(env)}});
-  add_numbers(c, spec_of("environment"), &env);
+  add_numbers(c, spec_of("environment"), &env, planar);
   return c;
 }
 
@@ -272,15 +296,17 @@ Checked mission(const MissionSettings& m) {
   }
   std::vector<Checked> targets;
   for (const auto& t : m.targets) targets.push_back(target(t, m));
+  const bool planar = m.flight.model == FlightModel::planar;
   Checked c = block({
       {"name", text(m.name)},
       {"description", text(m.description)},
-      {"environment", environment(m.environment)},
+      {"environment", environment(m.environment, planar)},
       {"integrator", integrator(m.integrator)},
       {"launch", launch(m.launch)},
       {"stages", list(std::move(stages))},
       {"targets", list(std::move(targets))},
   });
+  if (!planar) c.members.emplace_back("flight", block({{"model", text(loader::name_of(loader::flight_model_choices(), m.flight.model))}}));
   if (m.launch_site) c.members.emplace_back("launch_site", launch_site(*m.launch_site, m));
   if (m.expect) c.members.emplace_back("expect", expect(*m.expect, m));
   if (m.vehicle) c.members.emplace_back("vehicle", vehicle(*m.vehicle));

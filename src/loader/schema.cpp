@@ -22,7 +22,8 @@ std::string ref(const BlockSpec& block) { return "#/definitions/" + std::string(
 void collect(const BlockSpec& block, std::vector<const BlockSpec*>& out) {
   for (const auto& f : block.fields) {
     std::vector<const BlockSpec*> below = f.variants;
-    if (f.block != nullptr) below.insert(below.begin(), f.block);
+    // A node table's pair is written in place, as an array of two (write_field).
+    if (f.block != nullptr && f.type != FieldType::node_table) below.insert(below.begin(), f.block);
     for (const auto& alternative : f.alternatives) {  // either: a block among its shapes
       if (alternative.block != nullptr) below.push_back(alternative.block);
     }
@@ -124,6 +125,21 @@ void write_field(JsonWriter& w, const FieldSpec& f) {
       break;
     case FieldType::boolean:
       w.key("type").value("boolean");
+      break;
+    case FieldType::node_table:
+      w.key("type").value("array");
+      w.key("minItems").value(f.min_items);
+      w.key("items").begin_object();
+      w.key("type").value("array").key("minItems").value(2).key("maxItems").value(2);
+      w.key("items").begin_array();
+      for (const FieldSpec& element : f.block->fields) {
+        w.begin_object().key("description").value(element.description);
+        write_quantity_type(w, element);
+        w.end_object();
+      }
+      w.end_array();
+      w.key("additionalItems").value(false);
+      w.end_object();
       break;
     case FieldType::model:
       // A name, or one of the mappings (told apart by the enum of their `model` key).

@@ -33,10 +33,40 @@ class Checker {
     pitch_over_before_tilt();
     for (std::size_t j = 0; j < m_.targets.size(); ++j) target(j);
     if (m_.launch_site) launch_site();
+    if (!planar()) rotating_earth_site();
     if (m_.expect) expect();
   }
 
  private:
+  bool planar() const { return m_.flight.model == FlightModel::planar; }
+
+  // The 3-D model launches from one point on the Earth along one azimuth, and flies the rotation
+  // that a planar flight's rotation_stage corrects for after the fact.
+  void rotating_earth_site() const {
+    if (!m_.launch_site) {
+      const BlockReader flight = root_.block("flight");
+      fail_key(flight, "model", flight.member("model")->written + " without a launch_site block",
+               "a launch_site block {latitude, longitude, azimuth} beside it: the 3-D model launches from that point "
+               "of the Earth");
+    }
+    const BlockReader site = root_.block("launch_site");
+    if (const Checked* stage = site.member("rotation_stage")) {
+      fail_semantic(*stage, stage->written + " with flight: rotating_earth",
+                    "no rotation_stage: the 3-D model flies the Earth's rotation (rotation_stage places the "
+                    "after-the-fact correction of Eq. (25)-(26) of a planar flight)");
+    }
+    if (!(std::fabs(m_.launch_site->latitude_rad) < M_PI / 2)) {
+      fail_key(site, "latitude", site.member("latitude")->written + " with flight: rotating_earth",
+               "a latitude between -90 deg and 90 deg, both excluded: east and north are undefined at a pole");
+    }
+    if (m_.launch_site->azimuth_form != AzimuthForm::value) {
+      const char* form = m_.launch_site->azimuth_form == AzimuthForm::list ? "a list" : "a range";
+      fail_key(site, "azimuth",
+               fmt::format("{} of {} azimuths with flight: rotating_earth", form, m_.launch_site->azimuths_rad.size()),
+               "one launch azimuth: the 3-D model flies one; sweep it with --vary launch_site.azimuth=FROM:TO:STEP");
+    }
+  }
+
   // A tilt window that opens before a timed pitch-over ends the vertical rise, so the pitch-over
   // would never happen (flight/pitch_over.h): say so rather than fly something else.
   void pitch_over_before_tilt() const {
@@ -89,6 +119,42 @@ class Checker {
     }
     if (i > 0) staging_mass(i, r);
     if (s.tilt) tilt(r.block("tilt"), s, stage_start_s);
+    if (s.attitude) attitude(r, s);
+  }
+
+  // Attitude tables steer the 3-D model's body axis, in place of tilt; their nodes' times are
+  // the stage's, in order, so that each angle is linear between two of them.
+  void attitude(const BlockReader& r, const StageSettings& s) const {
+    const Checked& block = *r.member("attitude");
+    if (planar()) {
+      fail_semantic(block, "an attitude block in the planar model",
+                    "tilt (Eq. 18) to steer a planar flight, or flight: {model: rotating_earth} to fly attitude tables");
+    }
+    if (s.tilt) {
+      fail_semantic(block, "an attitude block beside the tilt block of " + s.id,
+                    "one of tilt or attitude: each steers the whole stage");
+    }
+    for (const char* table : {"pitch", "heading"}) {
+      if (const Checked* nodes = block.member(table)) node_times(*nodes, s.id);
+    }
+  }
+
+  static void node_times(const Checked& table, const std::string& stage_id) {
+    for (std::size_t k = 0; k < table.items.size(); ++k) {
+      const Checked& node = table.items[k];
+      const double time_s = node.items.at(0).number;
+      if (time_s < 0.0) {
+        fail_semantic(node.items[0].place, node.path, node.written + " (a time before the stage starts)",
+                      "a node time of 0 s or more, counted from the start of " + stage_id);
+      }
+      if (k == 0) continue;
+      const Checked& before = table.items[k - 1];
+      if (!(time_s > before.items.at(0).number)) {
+        fail_semantic(node.items[0].place, node.path,
+                      fmt::format("{} (not after node {}'s {})", node.written, k, before.items[0].written),
+                      fmt::format("node times strictly increasing: a time after {}", before.items[0].written));
+      }
+    }
   }
 
   // A stage of motion begins with at most the mass the one before it ended with: staging drops
@@ -182,6 +248,7 @@ class Checker {
     for (std::size_t k = 0; k < t.vary.size(); ++k) {
       require_positive_item(r, "tolerance", k, t.vary[k].tolerance, varied_kind(t.vary[k].parameter.field));
     }
+    for (const TargetGoal& g : t.goals) goal_measurable(r, j, g);
     const Checked* goal_tolerance = r.member("goal_tolerance");
     for (const TargetGoal& g : t.goals) {
       const GoalSpec& spec = goal_spec(g.kind);
@@ -194,6 +261,40 @@ class Checker {
         require_positive(r, "goal_tolerance", g.tolerance, spec.unit);
       }
     }
+  }
+
+  // A goal the flight model can measure: the 3-D model's own only there; in the planar model an
+  // inertial or orbit goal from the post-hoc injection, whose y1 comes from a stage flown by `at`.
+  void goal_measurable(const BlockReader& r, std::size_t j, const TargetGoal& g) const {
+    const GoalSpec& spec = goal_spec(g.kind);
+    if (!planar() || spec.scope == GoalScope::both) return;
+    const Checked& value = *r.member(spec.key);
+    if (spec.scope == GoalScope::three_d_only) {
+      fail_semantic(value, value.written + " (" + std::string(spec.key) + ", a goal of flight: rotating_earth only)",
+                    "a goal of the planar model: " + planar_goal_keys() + "; or flight: {model: rotating_earth}");
+    }
+    if (!m_.launch_site) {
+      fail_semantic(value, value.written + " (" + std::string(spec.key) + ", measured on the injection) without a launch_site",
+                    "a launch_site block, whose after-the-fact injection (Eq. 25-26) gives " + std::string(spec.key) +
+                        " in the planar model");
+    }
+    const TargetSettings& t = m_.targets[j];
+    if (m_.launch_site->rotation_stage_index > t.at_stage_index) {
+      const BlockReader site = root_.block("launch_site");
+      fail_key(site, "rotation_stage",
+               fmt::format("{} (after {}, where targets.{} measures {})", site.member("rotation_stage")->written,
+                           m_.stages[t.at_stage_index].id, j + 1, spec.key),
+               fmt::format("a rotation_stage at or before {}: the injection needs y1 from a stage already flown",
+                           m_.stages[t.at_stage_index].id));
+    }
+  }
+
+  static std::string planar_goal_keys() {
+    std::string out;
+    for (const GoalSpec& g : goals()) {
+      if (g.scope != GoalScope::three_d_only) out += (out.empty() ? "" : ", ") + std::string(g.key);
+    }
+    return out;
   }
 
   // A key holding one value, or a list of one per item: the k-th must be positive.

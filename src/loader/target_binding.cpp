@@ -21,22 +21,33 @@ std::vector<const Checked*> items_of(const Checked& value) {
 
 bool is_list(const Checked* value) { return value != nullptr && value->type == Checked::Type::list; }
 
+// A varied value the stage lacks: a tilt window it has not, or a node past its table's end.
+[[noreturn]] void missing_stage_value(const Checked& path, const StageParameter& p, const StageSettings& stage) {
+  const std::string& id = stage.id;
+  if (p.field != StageField::attitude_pitch && p.field != StageField::attitude_heading) {
+    fail_semantic(path, path.written + " (" + id + " has no tilt window)",
+                  "a value the stage has: give " + id + " a tilt block to vary its tilt");
+  }
+  const bool pitch = p.field == StageField::attitude_pitch;
+  const std::string table = pitch ? "pitch" : "heading";
+  if (!stage.attitude || (!pitch && stage.attitude->heading.empty())) {
+    fail_semantic(path, path.written + " (" + id + " has no " + table + " table)",
+                  "a value the stage has: give " + id + " an attitude block with a " + table + " table to vary its nodes");
+  }
+  const std::size_t n = pitch ? stage.attitude->pitch.size() : stage.attitude->heading.size();
+  fail_semantic(path, fmt::format("{} ({}'s {} table has {} nodes)", path.written, id, table, n),
+                fmt::format("a node of the table: {}.attitude.{}.N with N from 1 to {}", id, table, n));
+}
+
 // STAGE_ID.SUFFIX (the shape guarantees a known suffix) resolved to a stage value, by the resolver
 // --vary and --set share (number_paths.h); what it cannot find is a stage id unknown or a tilt the
 // stage lacks, each said in its own words.
 StageParameter varied_parameter(const Checked& path, const MissionSettings& m, const StageNamed& stage_named) {
   const auto dot = path.text.find('.');
   const std::string id = path.text.substr(0, dot);
-  const std::string suffix = path.text.substr(dot + 1);
-  StageParameter p;
+  StageParameter p = *varied_parameter_of(std::string_view(path.text).substr(dot + 1));
   p.stage_index = stage_named(path, path.written, id, "a path starting with a stage id");
-  if (!find_number_path(m, path.text)) {
-    fail_semantic(path, path.written + " (" + id + " has no tilt window)",
-                  "a value the stage has: give " + id + " a tilt block to vary its tilt");
-  }
-  for (const auto& v : varied_fields()) {
-    if (v.suffix == suffix) p.field = v.field;
-  }
+  if (!find_number_path(m, path.text)) missing_stage_value(path, p, m.stages[p.stage_index]);
   return p;
 }
 
@@ -167,7 +178,8 @@ TargetSettings bind_target(const BlockReader& r, const MissionSettings& m, const
     v.path = paths[j]->text;
     v.parameter = varied_parameter(*paths[j], m, stage_named);
     for (std::size_t i = 0; i < j; ++i) {
-      if (t.vary[i].parameter.stage_index == v.parameter.stage_index && t.vary[i].parameter.field == v.parameter.field) {
+      if (t.vary[i].parameter.stage_index == v.parameter.stage_index && t.vary[i].parameter.field == v.parameter.field &&
+          t.vary[i].parameter.node == v.parameter.node) {
         fail_semantic(*paths[j], fmt::format("{} again (item {} names it)", paths[j]->written, i + 1),
                       "a different stage value: each path once in vary");
       }

@@ -253,6 +253,7 @@ class Walker {
       case FieldType::either: return either(at, field, path, key_place);
       case FieldType::boolean: return boolean(at, field, path, key_place);
       case FieldType::model: return model(at, field, path, key_place);
+      case FieldType::node_table: return node_table(at, field, path, key_place);
     }
     throw std::logic_error("walker: unknown field type");
   }
@@ -280,6 +281,46 @@ class Walker {
     for (auto it = at.node.begin(); it != at.node.end(); ++it) {
       const std::string item_path = join(path, std::to_string(out.items.size() + 1));
       out.items.push_back(text(At{*it, at.source}, element, item_path, here));
+    }
+    out.written = written_list(out);
+    return out;
+  }
+
+  // A table of [time, angle] nodes. Node N is named PATH.N, the path of its angle, which is also
+  // where a --set of that angle is taken.
+  Checked node_table(const At& at, const FieldSpec& field, const std::string& path, const Place& fallback) {
+    const Place here = place_of(at, fallback);
+    check_tag(at, path, here);
+    if (!at.node.IsSequence()) fail(kShape, here, path, describe_node(at), expected_text(field));
+    if (at.node.size() < field.min_items) {
+      fail(kShape, here, path, at.node.size() == 0 ? std::string("an empty list")
+                                                : fmt::format("a list of {} node{}", at.node.size(), at.node.size() == 1 ? "" : "s"),
+           expected_text(field));
+    }
+    Checked out = leaf(Checked::Type::list, path, here, "");
+    for (auto it = at.node.begin(); it != at.node.end(); ++it) {
+      out.items.push_back(node(At{*it, at.source}, field, join(path, std::to_string(out.items.size() + 1)), here));
+    }
+    out.written = written_list(out);
+    return out;
+  }
+
+  Checked node(const At& at, const FieldSpec& table, const std::string& path, const Place& fallback) {
+    const Place here = place_of(at, fallback);
+    check_tag(at, path, here);
+    const FieldSpec& time = table.block->fields[0];
+    const FieldSpec& angle = table.block->fields[1];
+    const std::string expected = fmt::format("a node [{}, {}]: {} and {}", time.key, angle.key,
+                                             units::expected_text(time.unit), units::expected_text(angle.unit));
+    if (!at.node.IsSequence()) fail(kShape, here, path, describe_node(at), expected);
+    if (at.node.size() != 2) fail(kShape, here, path, fmt::format("a list of {} values", at.node.size()), expected);
+    Checked out = leaf(Checked::Type::list, path, here, "");
+    out.items.push_back(quantity(At{at.node[0], at.source}, time, path, here));
+    overrides_.offer(path);
+    if (auto o = overrides_.take(path)) {
+      out.items.push_back(quantity(At{o->node, o->source}, angle, path, o->source->whole()));
+    } else {
+      out.items.push_back(quantity(At{at.node[1], at.source}, angle, path, here));
     }
     out.written = written_list(out);
     return out;

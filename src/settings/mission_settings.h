@@ -206,6 +206,12 @@ struct ExpectedState {
   std::optional<ExpectedValue> altitude;
   std::optional<ExpectedValue> range;
   std::optional<ExpectedValue> mass;
+  // The 3-D model's (undefined, so never passing, in the planar one).
+  std::optional<ExpectedValue> latitude;
+  std::optional<ExpectedValue> longitude;
+  std::optional<ExpectedValue> heading;
+  std::optional<ExpectedValue> crossrange;
+  std::optional<ExpectedValue> inertial_speed;
 };
 
 struct ExpectedStageState {
@@ -224,6 +230,9 @@ struct ExpectedInjection {
   std::optional<ExpectedValue> perigee_altitude;
   std::optional<ExpectedValue> apogee_altitude;
   std::optional<ExpectedValue> period;
+  std::optional<ExpectedValue> raan;  // these three: the 3-D model's
+  std::optional<ExpectedValue> argument_of_perigee;
+  std::optional<ExpectedValue> true_anomaly;
   std::optional<std::string> orbit;  // closed, suborbital or escape
 };
 

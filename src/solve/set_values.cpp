@@ -38,7 +38,7 @@ std::string set_values(std::vector<StageSettings>& stages, VehicleSettings* vehi
     } else if (v.place == MissionValue::Place::vehicle_stage) {
       v.vehicle_member.set(&vehicle->stages.at(v.vehicle_stage), v.value);
     } else {
-      set_stage_parameter(stages[v.parameter.stage_index], v.parameter.field, v.value);
+      set_stage_parameter(stages[v.parameter.stage_index], v.parameter, v.value);
       // The derivation takes every stage's duration from the vehicle's plan.
       if (vehicle != nullptr && v.parameter.field == StageField::duration) {
         vehicle->motion.at(v.parameter.stage_index).duration_s = v.value;

@@ -1,6 +1,7 @@
 #include "solve/stage_parameter.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -21,6 +22,7 @@ const loader::FieldSpec& varied_spec(StageField field, bool& in_tilt) {
   static const std::vector<VariedSpec> specs = [] {
     std::vector<VariedSpec> out;
     for (const loader::VariedField& v : loader::varied_fields()) {
+      if (v.by_node) continue;  // attitude nodes: attitude_node() below
       std::string_view suffix = v.suffix;
       const loader::BlockSpec* spec = loader::mission_block().field("stages")->block;
       VariedSpec s;
@@ -37,11 +39,31 @@ const loader::FieldSpec& varied_spec(StageField field, bool& in_tilt) {
     return out;
   }();
   const VariedSpec& s = specs.at(static_cast<std::size_t>(field));
+  if (s.field == nullptr) throw std::logic_error("stage parameter: an attitude node needs its node index");
   in_tilt = s.in_tilt;
   return *s.field;
 }
 
+bool is_attitude(StageField field) { return field == StageField::attitude_pitch || field == StageField::attitude_heading; }
+
+// The node a parameter names; at() keeps a programmatic caller's bad index from writing anywhere.
+AttitudeNode& attitude_node(StageSettings& stage, const StageParameter& p) {
+  if (!stage.attitude) throw std::logic_error("stage parameter: " + stage.id + " has no attitude tables");
+  auto& table = p.field == StageField::attitude_pitch ? stage.attitude->pitch : stage.attitude->heading;
+  return table.at(p.node);
+}
+
 }  // namespace
+
+double get_stage_parameter(const StageSettings& stage, const StageParameter& parameter) {
+  if (!is_attitude(parameter.field)) return get_stage_parameter(stage, parameter.field);
+  return attitude_node(const_cast<StageSettings&>(stage), parameter).angle_rad;
+}
+
+void set_stage_parameter(StageSettings& stage, const StageParameter& parameter, double value) {
+  if (!is_attitude(parameter.field)) return set_stage_parameter(stage, parameter.field, value);
+  attitude_node(stage, parameter).angle_rad = value;
+}
 
 double get_stage_parameter(const StageSettings& stage, StageField field) {
   bool in_tilt = false;

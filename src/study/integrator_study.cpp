@@ -56,7 +56,7 @@ MissionSettings with_converged_values(const MissionSettings& mission, const Summ
   for (std::size_t k = 0; k < m.targets.size() && k < solved.targets.size(); ++k) {
     for (std::size_t j = 0; j < m.targets[k].vary.size() && j < solved.targets[k].values.size(); ++j) {
       const StageParameter& p = m.targets[k].vary[j].parameter;
-      set_stage_parameter(m.stages[p.stage_index], p.field, solved.targets[k].values[j]);
+      set_stage_parameter(m.stages[p.stage_index], p, solved.targets[k].values[j]);
     }
   }
   m.targets.clear();

@@ -15,22 +15,23 @@ namespace {
 
 using loader::mission_block;
 
-// The stage field a stage path names ("tilt.amplitude"), if a target may vary it.
-std::optional<StageField> stage_field_of(const loader::NumberPath& p) {
+// The stage value a stage path names ("tilt.amplitude", "attitude.pitch.2"), if a target may vary it.
+std::optional<StageParameter> stage_parameter_of(const loader::NumberPath& p) {
   if (!p.in_stage()) return std::nullopt;
-  const std::string_view suffix = p.suffix();
-  for (const loader::VariedField& v : loader::varied_fields()) {
-    if (v.suffix == suffix) return v.field;
-  }
-  return std::nullopt;
+  auto parameter = loader::varied_parameter_of(p.suffix());
+  if (parameter) parameter->stage_index = p.stage_index();
+  return parameter;
 }
 
 bool is_targets_own(const MissionSettings& mission, const loader::NumberPath& p) {
-  const auto field = stage_field_of(p);
-  if (!field) return false;
+  const auto parameter = stage_parameter_of(p);
+  if (!parameter) return false;
   for (const TargetSettings& t : mission.targets) {
     for (const TargetVariable& v : t.vary) {
-      if (v.parameter.stage_index == p.stage_index() && v.parameter.field == *field) return true;
+      if (v.parameter.stage_index == parameter->stage_index && v.parameter.field == parameter->field &&
+          v.parameter.node == parameter->node) {
+        return true;
+      }
     }
   }
   return false;
@@ -38,8 +39,8 @@ bool is_targets_own(const MissionSettings& mission, const loader::NumberPath& p)
 
 // In the vehicle form a stage's masses, flows, thrusts and diameter come from the vehicle.
 bool derived_in_vehicle_form(const MissionSettings& mission, const loader::NumberPath& p) {
-  const auto field = stage_field_of(p);
-  return mission.vehicle && field && derived_from_vehicle(*field);
+  const auto parameter = stage_parameter_of(p);
+  return mission.vehicle && parameter && derived_from_vehicle(parameter->field);
 }
 
 bool sweepable(const MissionSettings& mission, const loader::NumberPath& p) {
@@ -99,8 +100,8 @@ void add_target_paths(const MissionSettings& mission, std::vector<SettingsPath>&
 }
 
 const std::string kExpectedPath =
-    "a number of this mission that a sweep can vary: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, "
-    "integrator.tolerance, launch.pitch_over.FIELD, launch_site.FIELD, targets.N.FIELD (N from 1), vehicle.payload "
+    "a number of this mission that a sweep can vary: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, "
+    "STAGE_ID.attitude.pitch.N, STAGE_ID.attitude.heading.N, environment.FIELD, integrator.tolerance, launch.pitch_over.FIELD, launch_site.FIELD, targets.N.FIELD (N from 1), vehicle.payload "
     "or vehicle.STAGE_ID.FIELD";
 
 }  // namespace
@@ -159,7 +160,7 @@ double read_value(const MissionSettings& mission, const SettingsPath& path) {
 std::optional<MissionValue> mission_value(const SettingsPath& path, double value) {
   if (path.place != Place::number) return std::nullopt;
   const loader::NumberPath& p = path.number;
-  if (const auto field = stage_field_of(p)) return MissionValue::stage({p.stage_index(), *field}, value);
+  if (const auto parameter = stage_parameter_of(p)) return MissionValue::stage(*parameter, value);
   if (!p.in_vehicle()) return std::nullopt;
   if (p.route.size() == 1) return MissionValue::payload(value);  // the vehicle block's own number
   return MissionValue::of_vehicle_stage(p.route.back().item, p.field->number, value);

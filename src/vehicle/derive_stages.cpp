@@ -195,7 +195,9 @@ bool derived_from_vehicle(StageField field) {
     case StageField::duration:
     case StageField::tilt_amplitude:
     case StageField::tilt_start:
-    case StageField::tilt_duration: return false;
+    case StageField::tilt_duration:
+    case StageField::attitude_pitch:
+    case StageField::attitude_heading: return false;
   }
   return false;
 }

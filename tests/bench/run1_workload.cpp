@@ -30,7 +30,7 @@ Run1Workload make_workload() {
     const TargetSettings& target = w.mission.targets[k];
     for (std::size_t j = 0; j < target.vary.size(); ++j) {
       const StageParameter& vary = target.vary[j].parameter;
-      set_stage_parameter(stages[vary.stage_index], vary.field, summary.targets[k].values[j]);
+      set_stage_parameter(stages[vary.stage_index], vary, summary.targets[k].values[j]);
     }
   }
   w.converged = make_flight_plan(w.mission.environment, stages);

@@ -165,3 +165,24 @@ TEST(Injection, NoneWithoutALaunchSiteOrAFinalFlight) {
 
 }  // namespace
 }  // namespace ascent
+
+namespace ascent {
+namespace {
+
+// Eq. (25)-(26) take omega_E from environment.rotation_rate (interface.md, "Launch site,
+// injection and orbit"): v0 = omega_E (R + y1) cos L0, so at rotation_rate 0 the inertial speed is
+// the flight's own and at twice the report's rate v0 doubles.
+TEST(Injection, TheMissionsRotationRateIsTheCorrections) {
+  MissionSettings m = grid_mission();
+  const double v0 = launch_site_injections(m, report_flight()).front().rotation_speed_m_s;
+  EXPECT_NEAR(v0, 7.292116e-5 * (6378145.0 + 64e3) * std::cos(28.5 * M_PI / 180), 1e-9);
+  m.environment.rotation_rate_rad_s = 2 * 7.292116e-5;
+  EXPECT_NEAR(launch_site_injections(m, report_flight()).front().rotation_speed_m_s, 2 * v0, 1e-9);
+  m.environment.rotation_rate_rad_s = 0.0;
+  const Injection still = launch_site_injections(m, report_flight()).front();
+  EXPECT_EQ(still.rotation_speed_m_s, 0.0);
+  EXPECT_NEAR(still.inertial_speed_m_s, 7833.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace ascent

@@ -45,6 +45,7 @@ bool varied_by_a_target(const MissionSettings& m, const std::string& path) {
 
 TEST(NumberPaths, EveryNumberIsReachedByThePathSetTakes) {
   std::size_t checked = 0;
+  std::size_t attitude_nodes = 0;  // tests/fixtures/good/rotating-earth-attitude.yaml's
   for (const std::string& file : shipped_missions()) {
     const MissionSettings m = load_mission_file(file);
     for (const loader::NumberPath& p : loader::number_paths(m)) {
@@ -67,9 +68,11 @@ TEST(NumberPaths, EveryNumberIsReachedByThePathSetTakes) {
       ASSERT_TRUE(found.has_value()) << file << ": " << p.text;
       EXPECT_EQ(found->read(again), value) << file << ": " << p.text;
       ++checked;
+      if (p.text.find(".attitude.") != std::string::npos) ++attitude_nodes;
     }
   }
-  EXPECT_GT(checked, 300u);  // every mission's stages, environment, integrator, vehicle ...
+  EXPECT_GT(checked, 300u);
+  EXPECT_EQ(attitude_nodes, 8u);  // burn1: 4 pitch and 2 heading nodes; burn2: 2 pitch nodes  // every mission's stages, environment, integrator, vehicle ...
 }
 
 TEST(NumberPaths, NamesAsTheWalkerNames) {

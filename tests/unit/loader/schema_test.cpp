@@ -82,7 +82,12 @@ TEST(Schema, VariedFieldsAreNumbersOfTheStage) {
     EXPECT_EQ(varied_suffix(v.field), v.suffix);
     const BlockSpec& stage = *mission_block().field("stages")->block;
     const bool tilt = v.suffix.substr(0, 5) == "tilt.";
-    const FieldSpec* f = tilt ? stage.field("tilt")->block->field(v.suffix.substr(5)) : stage.field(v.suffix);
+    // An attitude node's path names its angle, the second of the table's pair.
+    const FieldSpec* table = v.by_node ? stage.field("attitude")->block->field(v.suffix.substr(9)) : nullptr;
+    ASSERT_TRUE(!v.by_node || (table != nullptr && table->type == FieldType::node_table)) << v.suffix;
+    const FieldSpec* f = v.by_node ? &table->block->fields[1]
+                         : tilt    ? stage.field("tilt")->block->field(v.suffix.substr(5))
+                                   : stage.field(v.suffix);
     ASSERT_NE(f, nullptr) << v.suffix;
     EXPECT_EQ(f->type, FieldType::quantity) << v.suffix;
     EXPECT_EQ(varied_kind(v.field), f->unit) << v.suffix;

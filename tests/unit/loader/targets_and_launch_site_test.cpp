@@ -68,7 +68,9 @@ TEST(SeveralTargets, GoalTolerancesByKeyAndOneToleranceOfEveryKind) {
 TEST(SeveralTargets, TheTwoFormsAreKeptApart) {
   EXPECT_EQ(error_of(with(edited(kTwoPaths, "    altitude: 50 km\n", ""))),
             "m.yaml:25:11: targets.1.vary: found 2 paths for 1 goal (flight_path_angle), expected as many goals (of "
-            "flight_path_angle, altitude, speed, range) as paths in vary");
+            "flight_path_angle, altitude, speed, range, inertial_speed, inertial_flight_path_angle, semi_major_axis, "
+            "eccentricity, inclination, perigee_altitude, apogee_altitude, mass, raan, argument_of_perigee, latitude, "
+            "longitude, heading, crossrange) as paths in vary");
   EXPECT_EQ(error_of(with(edited(kTwoPaths, "start:", "guesses:"))),
             "m.yaml:26:14: targets.1.guesses: found guesses beside a list in vary, expected start: one starting value "
             "per path (guesses go with one path: the secant method)");

@@ -147,7 +147,7 @@ TEST(YamlTraps, SelfReferencingAnchors) {
             "\"<number> <unit>\" with unit rad/s, deg/s");
   EXPECT_EQ(error_of(edited(base, "name: fixture\n", "name: fixture\nexpect: &e {final: *e}\n")),
             "m.yaml:5:13: expect.final: found an unknown key \"final\", expected one of time, speed, "
-            "flight_path_angle, altitude, range, mass");
+            "flight_path_angle, altitude, range, mass, latitude, longitude, heading, crossrange, inertial_speed");
 }
 
 // The billion laughs, three levels further: 9^12 strings if anything expanded it.
