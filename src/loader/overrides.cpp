@@ -71,7 +71,8 @@ void Overrides::check_all_taken() const {
   for (const auto& e : entries_) {
     if (e.taken) continue;
     std::string expected =
-        "a path to a value of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, integrator.FIELD, "
+        "a path to a value of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, STAGE_ID.attitude.pitch.N, "
+        "STAGE_ID.attitude.heading.N, environment.FIELD, integrator.FIELD, launch_site.FIELD, "
         "targets.N.FIELD (N from 1), vehicle.payload, vehicle.STAGE_ID.FIELD, capability.FIELD, "
         "name or description";
     if (const auto guess = nearest(e.path, known_paths_)) expected += " (did you mean " + *guess + "?)";

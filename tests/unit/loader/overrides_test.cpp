@@ -110,8 +110,8 @@ TEST(Overrides, ErrorsInAValueNameTheOverride) {
 
 TEST(Overrides, UnknownPathsAreSuggestedAPath) {
   const std::string expected =
-      "expected a path to a value of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, "
-      "integrator.FIELD, targets.N.FIELD (N from 1), vehicle.payload, vehicle.STAGE_ID.FIELD, capability.FIELD, name or "
+      "expected a path to a value of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, STAGE_ID.attitude.pitch.N, "
+      "STAGE_ID.attitude.heading.N, environment.FIELD, integrator.FIELD, launch_site.FIELD, targets.N.FIELD (N from 1), vehicle.payload, vehicle.STAGE_ID.FIELD, capability.FIELD, name or "
       "description";
   EXPECT_EQ(error_of(minimal_mission(), {{"burn1.duraton", "5 s"}}),
             "--set: found the path \"burn1.duraton\", which this mission does not have, " + expected +

@@ -75,7 +75,8 @@ TEST(VehicleForm, SettingAVehicleStageFieldDerivesAgain) {
 TEST(VehicleForm, UnknownVehiclePathsAreSuggested) {
   EXPECT_EQ(error_of(table6(), {{"vehicle.frist.isp", "310 s"}}),
             "--set: found the path \"vehicle.frist.isp\", which this mission does not have, expected a path to a value "
-            "of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, environment.FIELD, integrator.FIELD, targets.N.FIELD "
+            "of this mission: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, STAGE_ID.attitude.pitch.N, STAGE_ID.attitude.heading.N, "
+            "environment.FIELD, integrator.FIELD, launch_site.FIELD, targets.N.FIELD "
             "(N from 1), vehicle.payload, vehicle.STAGE_ID.FIELD, capability.FIELD, name or description (did you mean "
             "vehicle.first.isp?)");
 }
