@@ -46,8 +46,10 @@ const loader::FieldSpec& varied_spec(StageField field, bool& in_tilt) {
 
 bool is_attitude(StageField field) { return field == StageField::attitude_pitch || field == StageField::attitude_heading; }
 
-// The node a parameter names; at() keeps a programmatic caller's bad index from writing anywhere.
-AttitudeNode& attitude_node(StageSettings& stage, const StageParameter& p) {
+// The node a parameter names (Stage: const or not); at() keeps a programmatic caller's bad index
+// from writing anywhere.
+template <class Stage>
+auto& attitude_node(Stage& stage, const StageParameter& p) {
   if (!stage.attitude) throw std::logic_error("stage parameter: " + stage.id + " has no attitude tables");
   auto& table = p.field == StageField::attitude_pitch ? stage.attitude->pitch : stage.attitude->heading;
   return table.at(p.node);
@@ -57,7 +59,7 @@ AttitudeNode& attitude_node(StageSettings& stage, const StageParameter& p) {
 
 double get_stage_parameter(const StageSettings& stage, const StageParameter& parameter) {
   if (!is_attitude(parameter.field)) return get_stage_parameter(stage, parameter.field);
-  return attitude_node(const_cast<StageSettings&>(stage), parameter).angle_rad;
+  return attitude_node(stage, parameter).angle_rad;
 }
 
 void set_stage_parameter(StageSettings& stage, const StageParameter& parameter, double value) {
