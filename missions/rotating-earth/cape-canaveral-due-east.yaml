@@ -4,7 +4,13 @@ description: >-
   Problem 1's vehicle (Table 6, Appendix D run 1) flown in 3-D over the rotating Earth from Cape
   Canaveral (28.5 deg N geocentric, 80.6 deg W), due east, its first-burn tilt amplitude re-solved
   for an air-relative psi = 0 at the end of the last coast. The pad's 408 m/s of eastward speed and
-  the Coriolis and centrifugal terms act through the whole ascent: compare the planar Problem 1
+  the Coriolis and centrifugal terms act through the whole ascent. Against the planar Problem 1
+  (missions/rally6/problem-1.yaml: -8.0681e-3 rad/s, 8.4236 km/s at 89.52 km) the amplitude is
+  -9.0095e-3 rad/s and the injection 8.4559 km/s air-relative at 81.35 km, 8.8698 km/s inertial;
+  the flown inclination is 28.501 deg (Eq. (26) says 28.5 exactly for a due-east launch).
+  Expected values are this solve's own (no independent reference exists for this flight), held to
+  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
+  tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -66,3 +72,23 @@ targets:
     tolerance: 2e-6
     max_iterations: 50
     goal_tolerance: 1e-6 rad
+
+expect:
+  targets:
+    - {value: -0.00900950871572478 rad/s, rel_tolerance: 1e-6}
+  final:
+    time: {value: 290 s, tolerance: 1e-9 s}
+    flight_path_angle: {value: 0, tolerance: 1e-6}
+    speed: {value: 8.455870268452552 km/s, rel_tolerance: 1e-6}
+    altitude: {value: 81.34756184694078 km, rel_tolerance: 1e-6}
+    range: {value: 801.9863832050892 km, rel_tolerance: 1e-6}
+    latitude: {value: 28.1791357605 deg, tolerance: 1e-5 deg}
+    longitude: {value: -72.4211583484 deg, tolerance: 1e-5 deg}
+    crossrange: {value: 0.23439246830996127 km, tolerance: 0.001 km}
+    inertial_speed: {value: 8.869757113742539 km/s, rel_tolerance: 1e-6}
+  injection:
+    inclination: {value: 28.5010280002 deg, tolerance: 1e-5 deg}
+    raan: {value: 189.415483572 deg, tolerance: 1e-5 deg}
+    perigee_altitude: {value: 81.34756184694172 km, rel_tolerance: 1e-6}
+    apogee_altitude: {value: 4979.709402697444 km, rel_tolerance: 1e-6}
+    orbit: closed

@@ -2,8 +2,12 @@
 name: rotating-earth-cape-polar
 description: >-
   Problem 1's vehicle from Cape Canaveral flown due north (azimuth 0), its first-burn tilt
-  re-solved for psi = 0 at the end of the last coast: a near-polar orbit, tilted off 90 deg by the
-  pad's eastward speed.
+  re-solved for psi = 0 at the end of the last coast: a near-polar orbit, its inclination 87.28 deg,
+  tilted off 90 deg by the pad's 408 m/s eastward speed, which also carries the vehicle 116 km east
+  of the launch plane (crossrange, negative: the plane's normal points west for a northward launch).
+  Expected values are this solve's own (no independent reference exists for this flight), held to
+  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
+  tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -65,3 +69,23 @@ targets:
     tolerance: 2e-6
     max_iterations: 50
     goal_tolerance: 1e-6 rad
+
+expect:
+  targets:
+    - {value: -0.009243025280357812 rad/s, rel_tolerance: 1e-6}
+  final:
+    time: {value: 290 s, tolerance: 1e-9 s}
+    flight_path_angle: {value: 0, tolerance: 1e-6}
+    speed: {value: 8.425237399155026 km/s, rel_tolerance: 1e-6}
+    altitude: {value: 89.15188749577291 km, rel_tolerance: 1e-6}
+    range: {value: 794.7680136940197 km, rel_tolerance: 1e-6}
+    latitude: {value: 35.6393502403 deg, tolerance: 1e-5 deg}
+    longitude: {value: -80.5429280205 deg, tolerance: 1e-5 deg}
+    crossrange: {value: -116.37480258437688 km, tolerance: 0.001 km}
+    inertial_speed: {value: 8.438963797599074 km/s, rel_tolerance: 1e-6}
+  injection:
+    inclination: {value: 87.2752825394 deg, tolerance: 1e-5 deg}
+    raan: {value: 278.713322142 deg, tolerance: 1e-5 deg}
+    perigee_altitude: {value: 89.15188749576733 km, rel_tolerance: 1e-6}
+    apogee_altitude: {value: 2470.4703811627196 km, rel_tolerance: 1e-6}
+    orbit: closed

@@ -3,7 +3,11 @@ name: rotating-earth-cape-retrograde
 description: >-
   Problem 1's vehicle from Cape Canaveral flown due west (azimuth 270), against the Earth's
   rotation, its first-burn tilt re-solved for psi = 0 at the end of the last coast: a retrograde
-  orbit (inclination above 90 deg) that starts 408 m/s behind the pad's own motion.
+  orbit, inclination 151.50 deg (180 - 28.5), that starts 408 m/s behind the pad's own motion: the
+  same air-relative 8.40 km/s is 7.985 km/s inertial, 885 m/s less than due east.
+  Expected values are this solve's own (no independent reference exists for this flight), held to
+  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
+  tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -65,3 +69,23 @@ targets:
     tolerance: 2e-6
     max_iterations: 50
     goal_tolerance: 1e-6 rad
+
+expect:
+  targets:
+    - {value: -0.007555296128070275 rad/s, rel_tolerance: 1e-6}
+  final:
+    time: {value: 290 s, tolerance: 1e-9 s}
+    flight_path_angle: {value: 0, tolerance: 1e-6}
+    speed: {value: 8.400081758093597 km/s, rel_tolerance: 1e-6}
+    altitude: {value: 96.85410444898717 km, rel_tolerance: 1e-6}
+    range: {value: 788.3633381527628 km, rel_tolerance: 1e-6}
+    latitude: {value: 28.3296590069 deg, tolerance: 1e-5 deg}
+    longitude: {value: -88.6512243855 deg, tolerance: 1e-5 deg}
+    crossrange: {value: -0.10365491014393047 km, tolerance: 0.001 km}
+    inertial_speed: {value: 7.985104833025208 km/s, rel_tolerance: 1e-6}
+  injection:
+    inclination: {value: 151.49938655 deg, tolerance: 1e-5 deg}
+    raan: {value: 9.39385674792 deg, tolerance: 1e-5 deg}
+    perigee_altitude: {value: 96.85410444890056 km, rel_tolerance: 1e-6}
+    apogee_altitude: {value: 577.2273327161419 km, rel_tolerance: 1e-6}
+    orbit: closed

@@ -4,9 +4,15 @@ description: >-
   The Fig. 7 vehicle (Table 6, the tilts of Run 2 to start from) flown in 3-D over the rotating
   Earth from Cape Canaveral due east, both tilt amplitudes solved by Newton's method for an
   air-relative psi = 0 and a perigee of the flown inertial orbit at 100 nmi = 185.2 km at the end
-  of the last coast. Due east from 28.5 deg the inclination is then 28.5 deg to the degree (the
-  flown one; Eq. (26) makes it exactly the latitude). Compare missions/rally6/fig7-two-goals.yaml,
-  which solves the planar flight and corrects it after the fact.
+  of the last coast. Newton starts near the root where the injection is the perigee (the two goals
+  have a second root, which Run 2's -0.006 and -0.007034643 rad/s lead to: psi = 0 at the apogee
+  of an orbit whose perigee, 185.2 km, is on the far side). Due east from 28.5 deg the flown
+  inclination is 28.5008 deg. Against missions/rally6/fig7-two-goals.yaml, which solves the planar
+  flight and corrects it after the fact (8.246 km/s inertial, apogee 1063 nmi), the 3-D flight
+  needs -5.6852e-3 and -1.11325e-2 rad/s and injects at 8.2324 km/s inertial, apogee 1906.9 km.
+  Expected values are this solve's own (no independent reference exists for this flight), held to
+  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
+  tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -48,9 +54,29 @@ stages:
 
 targets:
   - vary: [burn1.tilt.amplitude, burn2.tilt.amplitude]
-    start: [-0.006 rad/s, -0.007034643 rad/s]
+    start: [-5.7e-3 rad/s, -1.11e-2 rad/s]
     at: coast2
     flight_path_angle: 0 rad
     perigee_altitude: 185.2 km
     tolerance: [1e-9 rad/s, 1e-9 rad/s]
     goal_tolerance: {flight_path_angle: 1e-6 rad, perigee_altitude: 1 m}
+
+expect:
+  targets:
+    - {value: [-0.0056851591806788854 rad/s, -0.011132466496903332 rad/s], rel_tolerance: 1e-6}
+  final:
+    time: {value: 290 s, tolerance: 1e-9 s}
+    flight_path_angle: {value: 0, tolerance: 1e-6}
+    speed: {value: 7.811894432989305 km/s, rel_tolerance: 1e-6}
+    altitude: {value: 185.2 km, tolerance: 1 m}
+    range: {value: 674.698642143795 km, rel_tolerance: 1e-6}
+    latitude: {value: 28.2614355235 deg, tolerance: 1e-5 deg}
+    longitude: {value: -73.7154924478 deg, tolerance: 1e-5 deg}
+    crossrange: {value: 0.16507487448165192 km, tolerance: 0.001 km}
+    inertial_speed: {value: 8.232447631316667 km/s, rel_tolerance: 1e-6}
+  injection:
+    inclination: {value: 28.5008400709 deg, tolerance: 1e-5 deg}
+    raan: {value: 189.410269171 deg, tolerance: 1e-5 deg}
+    perigee_altitude: {value: 185.2 km, tolerance: 1 m}
+    apogee_altitude: {value: 1906.8604557754659 km, rel_tolerance: 1e-6}
+    orbit: closed
