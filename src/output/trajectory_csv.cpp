@@ -56,6 +56,7 @@ constexpr Column kColumns3d[] = {
     {"vz_eci_km_s", [](const TrajectoryRow& r) { return r.state.velocity_m_s.z / 1000.0; }},
     {"impact_latitude_deg", [](const TrajectoryRow& r) { return degrees_for_output(r.impact_latitude_rad); }},
     {"impact_longitude_deg", [](const TrajectoryRow& r) { return degrees_for_output(r.impact_longitude_rad); }},
+    {"rotation_loss_km_s", [](const TrajectoryRow& r) { return r.rotation_loss_m_s / 1000.0; }},
 };
 
 bool three_d(FlightModel model) { return model == FlightModel::rotating_earth; }

@@ -114,7 +114,7 @@ TEST(TrajectoryCsv, ThreeDHeaderAddsItsColumnsAfterThePlanarOnes) {
   EXPECT_EQ(three_d.substr(0, planar.size()), planar);
   EXPECT_EQ(three_d.substr(planar.size()),
             ",latitude_deg,longitude_deg,heading_deg,crossrange_km,inertial_speed_km_s,x_eci_km,y_eci_km,z_eci_km,"
-            "vx_eci_km_s,vy_eci_km_s,vz_eci_km_s,impact_latitude_deg,impact_longitude_deg");
+            "vx_eci_km_s,vy_eci_km_s,vz_eci_km_s,impact_latitude_deg,impact_longitude_deg,rotation_loss_km_s");
   EXPECT_EQ(trajectory_csv_header(FlightModel::planar), planar);
 }
 
@@ -122,7 +122,7 @@ TEST(TrajectoryCsv, ThreeDRowInDegreesAndKilometres) {
   EXPECT_EQ(format_trajectory_row(sample_row_3d(), "burn1", FlightModel::rotating_earth),
             "burn1,120.5,2.1815,0.75,12.345,0.25,110000.25,-0.0625,2958000,1234.5,-12.25,3.5,45000,"
             "2.5,0.25,0.0625,0.0005,0.00525,2.75,"
-            "28.5,-80.5,90,-1.25,2.5905,5625,-937.5,3000,0.1255,2.5,-0.0625,,");
+            "28.5,-80.5,90,-1.25,2.5905,5625,-937.5,3000,0.1255,2.5,-0.0625,,,0");
 }
 
 TEST(TrajectoryCsv, PlanarRowIgnoresTheThreeDValues) {
