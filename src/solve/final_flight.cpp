@@ -19,23 +19,30 @@ namespace {
 
 constexpr double kStandardGravity_m_s2 = 9.80665;
 
-TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
-                             const BudgetedState& x) {
-  const ForceSample f = evaluate_forces(plan.stages[i].model, plan.environment, stage_time_s, x.state);
+// What every row carries, whichever model flew it: the point and the budget so far.
+TrajectoryRow row_of(std::size_t i, const StateRecord& point, const LossIntegrals& losses) {
   TrajectoryRow row;
   row.stage_index = i;
   row.state = point;
+  row.ideal_delta_v_m_s = losses.ideal_m_s;
+  row.gravity_loss_m_s = losses.gravity_m_s;
+  row.drag_loss_m_s = losses.drag_m_s;
+  row.steering_loss_m_s = losses.steering_m_s;
+  row.back_pressure_loss_m_s = losses.back_pressure_m_s;
+  row.rotation_loss_m_s = losses.rotation_m_s;
+  return row;
+}
+
+TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
+                             const BudgetedState& x) {
+  const ForceSample f = evaluate_forces(plan.stages[i].model, plan.environment, stage_time_s, x.state);
+  TrajectoryRow row = row_of(i, point, x.losses);
   row.alpha_rad = f.alpha_rad;
   row.thrust_n = f.thrust_n;
   row.drag_n = f.drag_n;
   row.lift_n = f.lift_per_sin_alpha_n * std::sin(f.alpha_rad);
   row.mach = f.mach;
   row.dynamic_pressure_pa = f.dynamic_pressure_pa;
-  row.ideal_delta_v_m_s = x.losses.ideal_m_s;
-  row.gravity_loss_m_s = x.losses.gravity_m_s;
-  row.drag_loss_m_s = x.losses.drag_m_s;
-  row.steering_loss_m_s = x.losses.steering_m_s;
-  row.back_pressure_loss_m_s = x.losses.back_pressure_m_s;
   // The sensed acceleration: thrust along the axis (at alpha to the flight path), drag against
   // the flight path, lift across it; gravity excluded.
   const double along = row.thrust_n * std::cos(row.alpha_rad) - row.drag_n;
@@ -45,27 +52,19 @@ TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage
 }
 
 // The same row of a 3-D flight: the forces of physics/rotating_earth.h, the sensed acceleration
-// their specific force.
+// their specific force, and the instantaneous impact point.
 TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
                              const BudgetedEciState& x) {
   const StageModel& stage = plan.stages[i].model;
   const EciForceSample f = eci_forces(stage, plan.environment, plan.frame, stage_time_s, x.state,
                                       rises_vertically(stage, stage_time_s, x.state));
-  TrajectoryRow row;
-  row.stage_index = i;
-  row.state = point;
+  TrajectoryRow row = row_of(i, point, x.losses);
   row.alpha_rad = f.alpha_rad;
   row.thrust_n = f.thrust_n;
   row.drag_n = f.drag_n;
   row.lift_n = f.lift_n;
   row.mach = f.mach;
   row.dynamic_pressure_pa = f.dynamic_pressure_pa;
-  row.ideal_delta_v_m_s = x.losses.ideal_m_s;
-  row.gravity_loss_m_s = x.losses.gravity_m_s;
-  row.drag_loss_m_s = x.losses.drag_m_s;
-  row.steering_loss_m_s = x.losses.steering_m_s;
-  row.back_pressure_loss_m_s = x.losses.back_pressure_m_s;
-  row.rotation_loss_m_s = x.losses.rotation_m_s;
   row.acceleration_g = norm(f.specific_force) / kStandardGravity_m_s2;
   const ImpactPoint impact =
       impact_point(plan.environment.gravitational_parameter_m3_s2, plan.environment.earth_radius_m,
