@@ -2,7 +2,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -14,19 +13,26 @@ namespace {
 // its plan was given (make_flight_plan below): it is the integrator's, not the stage's.
 //
 // The 3-D model's vertical rise lasts until the flight's first tilt window or first attitude stage
-// begins (a pitch-over ends it too, in the state): each stage learns where that is in its own time.
+// begins (a pitch-over ends it too, in the state). A window lies inside its stage, so the first
+// stage with either holds that moment; each stage learns it in its own time, taken from the
+// stage's own numbers (the tilt's start, or 0) and never through launch time, whose sum and
+// difference would not round back and would leave a sliver of a step beside the tilt's own cut.
 void write_stages(std::vector<PlannedStage>& planned, const std::vector<StageSettings>& stages) {
   double start_time_s = 0.0;
-  double rise_end_s = std::numeric_limits<double>::infinity();
+  double vertical_until_s = std::numeric_limits<double>::infinity();  // for the stages before that one
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const bool listing_launch_thrust = planned[i].model.listing_launch_thrust;
     planned[i] = {make_stage_model(stages[i]), start_time_s, stages[i].duration_s, stages[i].intervals};
     planned[i].model.listing_launch_thrust = listing_launch_thrust;
-    if (stages[i].attitude) rise_end_s = std::min(rise_end_s, start_time_s);
-    if (stages[i].tilt) rise_end_s = std::min(rise_end_s, start_time_s + stages[i].tilt->start_s);
+    const bool ends_rise = stages[i].attitude || stages[i].tilt;
+    if (ends_rise && vertical_until_s == std::numeric_limits<double>::infinity()) {
+      planned[i].model.vertical_until_s = stages[i].attitude ? 0.0 : stages[i].tilt->start_s;
+      vertical_until_s = -std::numeric_limits<double>::infinity();  // every later stage: over
+    } else {
+      planned[i].model.vertical_until_s = vertical_until_s;
+    }
     start_time_s += stages[i].duration_s;
   }
-  for (PlannedStage& stage : planned) stage.model.vertical_until_s = rise_end_s - stage.start_time_s;
 }
 
 

@@ -33,9 +33,9 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
     const double h = stage.duration_s / stage.intervals;
     outcome.stage_index = i;
     outcome.time_s = stage.start_time_s;
-    end_vertical_rise_if_due(stage.model, 0.0, x);
     observe(i, 0.0, stage.start_time_s, x);
     if (pitch_over_if_due(plan, stage.start_time_s, x)) observe(i, 0.0, stage.start_time_s, x);
+    end_vertical_rise_if_due(stage.model, 0.0, x);  // after a pitch-over due at the same instant
 
     // Mass is a known function of time: if it runs out within the stage, say when.
     const double end_mass_kg = stage.model.initial_mass_kg - stage.model.mass_flow_kg_s * stage.duration_s;
@@ -82,11 +82,11 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
         next = landing.x;
       }
       x = next;
-      end_vertical_rise_if_due(stage.model, t_next, x);
       ++outcome.counts.steps;
       observe(i, t_next, stage.start_time_s + t_next, x);
       if (pitch_over_if_due(plan, stage.start_time_s + t_next, x))
         observe(i, t_next, stage.start_time_s + t_next, x);
+      end_vertical_rise_if_due(stage.model, t_next, x);  // after a pitch-over due at the same mesh point
     }
     outcome.time_s = stage.start_time_s + stage.duration_s;
   }

@@ -92,9 +92,9 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
     const double h = stage.duration_s / stage.intervals;
     outcome.stage_index = i;
     outcome.time_s = t0;
-    end_vertical_rise_if_due(stage.model, 0.0, x);
     observe(i, 0.0, t0, x);
     if (pitch_over_if_due(plan, t0, x)) observe(i, 0.0, t0, x);
+    end_vertical_rise_if_due(stage.model, 0.0, x);
 
     // Mass runs out within the stage: fly to the last mesh point before it, as the RK4 mesh does.
     const double end_mass_kg = stage.model.initial_mass_kg - stage.model.mass_flow_kg_s * stage.duration_s;
@@ -170,11 +170,13 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
           if (hit.time == t && hit.index == list.pitch_over && pitch_over_if_due(plan, t0 + t, x) && !on_grid)
             observe(i, t, t0 + t, x);
       }
-      if (cut == rise_cut) end_vertical_rise_if_due(stage.model, t, x);
+      // A pitch-over due where the rise would end by the clock is still a pitch-over (the
+      // planar model's psi is pi/2 up to that instant): kick first, then end the rise.
       if (cut == pitch_cut && pitch_over_pending(plan, x)) {
         pitch_over(plan, x);
         if (!on_grid) observe(i, t, t0 + t, x);
       }
+      if (cut == rise_cut) end_vertical_rise_if_due(stage.model, t, x);
       // Impact the event could not see: an altitude that went below 0 before it ever was above.
       if (flight_view(plan, x).altitude_m < 0.0) return fail(Termination::ground_impact, t0 + t, x);
     }

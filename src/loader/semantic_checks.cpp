@@ -68,14 +68,31 @@ class Checker {
   }
 
   // A tilt window that opens before a timed pitch-over ends the vertical rise, so the pitch-over
-  // would never happen (flight/pitch_over.h): say so rather than fly something else.
+  // would never happen (flight/pitch_over.h): say so rather than fly something else. In the 3-D
+  // model an attitude stage ends the rise where it starts, likewise; on the first stage it leaves
+  // no rise at all, whatever triggers the pitch-over.
   void pitch_over_before_tilt() const {
     const auto& p = m_.launch.pitch_over;
-    if (!p || !p->time_s) return;
+    if (!p) return;
+    const BlockReader pitch = root_.block("launch").block("pitch_over");
+    if (!m_.stages.empty() && m_.stages.front().attitude) {
+      fail_semantic(*root_.block("launch").member("pitch_over"),
+                    fmt::format("a pitch-over with an attitude table on {}, the first stage, which steers from "
+                                "launch: there is no vertical rise to end",
+                                m_.stages.front().id),
+                    "launch.pitch_over only where the flight starts with a vertical rise");
+    }
+    if (!p->time_s) return;
     double stage_start_s = 0.0;
     for (const StageSettings& s : m_.stages) {
+      if (s.attitude && stage_start_s < *p->time_s) {
+        fail_semantic(pitch.place_of("time"), pitch.path_of("time"),
+                      fmt::format("{} (the attitude table of {} steers from {} s from launch, ending the vertical "
+                                  "rise first)",
+                                  pitch.member("time")->written, s.id, stage_start_s),
+                      "a pitch-over time before the first attitude stage starts");
+      }
       if (s.tilt && stage_start_s + s.tilt->start_s < *p->time_s) {
-        const BlockReader pitch = root_.block("launch").block("pitch_over");
         fail_semantic(pitch.place_of("time"), pitch.path_of("time"),
                       fmt::format("{} (the tilt window of {} opens at {} s from launch, ending the vertical rise "
                                   "first)",

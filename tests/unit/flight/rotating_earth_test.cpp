@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -228,6 +229,43 @@ TEST(RotatingEarth, AStagePitchedUpThroughoutFliesTheVerticalFlight) {
   EXPECT_NEAR(a.altitude_m, reference.altitude_m, 1e-9 * reference.altitude_m);
   EXPECT_NEAR(a.speed_m_s, reference.speed_m_s, 1e-9 * reference.speed_m_s);
   EXPECT_NEAR(a.range_m, 0.0, 1e-6);
+}
+
+// Review finding: the rise's end was computed in launch time and brought back to stage time,
+// (130 + 0.1) - 130 = 0.09999999999999432, 5.7e-15 s beside the tilt window's own cut at 0.1 s;
+// dopri5 could not step across the sliver and the flight failed.
+TEST(Regression, RiseEndBesideALaterTiltStartLeftASliverStep) {
+  MissionSettings m = problem1(28.5, 90.0, 7.292116e-5);
+  m.flight.model = FlightModel::rotating_earth;
+  m.integrator.tolerance = 1e-10;
+  m.stages[0].tilt.reset();
+  m.stages[2].tilt = TiltSettings{-0.001, 0.1, 25.0};
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  EXPECT_EQ(plan.stages[2].model.vertical_until_s, 0.1) << "the tilt's own start, exactly";
+  EXPECT_EQ(plan.stages[3].model.vertical_until_s, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(fly_model(plan, 0, 3, FlightStart{}, NoFlightObserver{}).termination, Termination::ok);
+}
+
+// Review finding: a pitch-over timed at the instant a tilt window opens was skipped in 3-D (the
+// rise was ended first, and the pitch-over then found no rise to end), while the planar model,
+// whose psi is pi/2 up to that instant, kicks there. At rotation 0 the two must agree.
+TEST(Regression, PitchOverAtATiltStartWasSkippedIn3D) {
+  MissionSettings planar =
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/gravity-turn/classic.yaml");
+  planar.integrator.tolerance = 1e-12;
+  planar.integrator.output_step_s.reset();
+  planar.launch.pitch_over = PitchOverSettings{std::nullopt, 20.0, 89.85 * kDeg};
+  planar.stages[0].tilt = TiltSettings{-1e-6, 20.0, 10.0};
+  const StateRecord b = stage_ends(planar).back();
+  MissionSettings m = planar;
+  m.flight.model = FlightModel::rotating_earth;
+  m.environment.rotation_rate_rad_s = 0.0;
+  LaunchSiteSettings site;
+  site.azimuths_rad = {90.0 * kDeg};
+  m.launch_site = site;
+  const StateRecord a = stage_ends(m).back();
+  EXPECT_NEAR(a.flight_path_angle_rad, b.flight_path_angle_rad, 1e-10);
+  EXPECT_NEAR(a.speed_m_s, b.speed_m_s, 1e-9 * b.speed_m_s);
 }
 
 }  // namespace

@@ -182,8 +182,12 @@ TEST(RotatingEarth, BoundariesOfTheRules) {
   EXPECT_NE(error_of(edited(fixture(), "      pitch: [[0 s, 15 deg], [200 s, 0 deg]]\n",
                             "      heading: [[0 s, 15 deg], [200 s, 0 deg]]\n")).find("burn2.attitude.pitch: found nothing"),
             std::string::npos);
-  // The classic gravity-turn start stays allowed in 3-D.
-  EXPECT_EQ(error_of(fixture() + "launch:\n  pitch_over: {altitude: 130 m, flight_path_angle: 89.85 deg}\n"), "loaded");
+  // The classic gravity-turn start is allowed in 3-D, but not where the first stage's attitude
+  // table steers from launch: no vertical rise is left for it to end (review finding).
+  EXPECT_EQ(error_of(fixture() + "launch:\n  pitch_over: {altitude: 130 m, flight_path_angle: 89.85 deg}\n"),
+            "m.yaml:44:15: launch.pitch_over: found a pitch-over with an attitude table on burn1, the first stage, "
+            "which steers from launch: there is no vertical rise to end, expected launch.pitch_over only where the "
+            "flight starts with a vertical rise");
   // rotation_rate 0 is allowed (the planar flight, in 3-D); a negative one is not.
   EXPECT_EQ(error_of(edited(fixture(), "rotation_rate: 7.292115e-5 rad/s", "rotation_rate: 0 rad/s")), "loaded");
   EXPECT_EQ(error_of(edited(fixture(), "rotation_rate: 7.292115e-5 rad/s", "rotation_rate: -1e-5 rad/s")),
