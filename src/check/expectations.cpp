@@ -11,7 +11,12 @@
 namespace ascent {
 namespace {
 
-ValueCheck compare(std::string what, std::string unit, std::optional<double> got, const ExpectedValue& expected) {
+// An angle on a circle (a longitude, a heading, an orbit angle) misses by the shorter way round:
+// 359.9 deg against 0.1 deg is 0.2 deg off, not 359.8.
+enum class Scale { line, circle };
+
+ValueCheck compare(std::string what, std::string unit, std::optional<double> got, const ExpectedValue& expected,
+                   Scale scale = Scale::line) {
   ValueCheck check;
   check.what = std::move(what);
   check.unit = std::move(unit);
@@ -20,7 +25,9 @@ ValueCheck compare(std::string what, std::string unit, std::optional<double> got
   check.allowed = std::max(expected.tolerance.value_or(0.0), expected.rel_tolerance.value_or(0.0) * std::fabs(expected.value));
   check.present = got.has_value();
   check.got = got.value_or(std::numeric_limits<double>::quiet_NaN());
-  const double miss = std::fabs(check.got - expected.value);
+  check.off = scale == Scale::circle ? std::remainder(check.got - expected.value, 2.0 * M_PI)
+                                     : check.got - expected.value;
+  const double miss = std::fabs(check.off);
   // Written so that a NaN result (absent or non-finite) fails.
   check.passed = miss <= check.allowed;
   if (check.passed) {
@@ -40,6 +47,7 @@ struct ExpectedField {
   const char* unit;
   std::optional<ExpectedValue> Expected::*expected;
   double Got::*got;
+  Scale scale = Scale::line;
 };
 
 // Each field the expected block names, against `got` (null: not in the summary, a miss).
@@ -50,7 +58,7 @@ void compare_fields(std::vector<ValueCheck>& checks, const std::string& prefix,
     const std::optional<ExpectedValue>& value = expected.*field.expected;
     if (!value) continue;
     checks.push_back(compare(prefix + field.name, field.unit,
-                             got ? std::optional<double>(got->*field.got) : std::nullopt, *value));
+                             got ? std::optional<double>(got->*field.got) : std::nullopt, *value, field.scale));
   }
 }
 
@@ -64,8 +72,8 @@ constexpr StateField state_fields[] = {
     {"range", "m", &ExpectedState::range, &StateRecord::range_m},
     {"mass", "kg", &ExpectedState::mass, &StateRecord::mass_kg},
     {"latitude", "rad", &ExpectedState::latitude, &StateRecord::latitude_rad},
-    {"longitude", "rad", &ExpectedState::longitude, &StateRecord::longitude_rad},
-    {"heading", "rad", &ExpectedState::heading, &StateRecord::heading_rad},
+    {"longitude", "rad", &ExpectedState::longitude, &StateRecord::longitude_rad, Scale::circle},
+    {"heading", "rad", &ExpectedState::heading, &StateRecord::heading_rad, Scale::circle},
     {"crossrange", "m", &ExpectedState::crossrange, &StateRecord::crossrange_m},
     {"inertial_speed", "m/s", &ExpectedState::inertial_speed, &StateRecord::inertial_speed_m_s},
 };
@@ -81,16 +89,17 @@ constexpr InjectionField injection_fields[] = {
     {"inertial_speed", "m/s", &ExpectedInjection::inertial_speed, &Injection::inertial_speed_m_s},
     {"inertial_flight_path_angle", "rad", &ExpectedInjection::inertial_flight_path_angle,
      &Injection::inertial_flight_path_angle_rad},
-    {"inertial_azimuth", "rad", &ExpectedInjection::inertial_azimuth, &Injection::inertial_azimuth_rad},
+    {"inertial_azimuth", "rad", &ExpectedInjection::inertial_azimuth, &Injection::inertial_azimuth_rad, Scale::circle},
     {"inclination", "rad", &ExpectedInjection::inclination, &Injection::inclination_rad},
     {"semi_major_axis", "m", &ExpectedInjection::semi_major_axis, &Injection::semi_major_axis_m},
     {"eccentricity", "", &ExpectedInjection::eccentricity, &Injection::eccentricity},
     {"perigee_altitude", "m", &ExpectedInjection::perigee_altitude, &Injection::perigee_altitude_m},
     {"apogee_altitude", "m", &ExpectedInjection::apogee_altitude, &Injection::apogee_altitude_m},
     {"period", "s", &ExpectedInjection::period, &Injection::period_s},
-    {"raan", "rad", &ExpectedInjection::raan, &Injection::raan_rad},
-    {"argument_of_perigee", "rad", &ExpectedInjection::argument_of_perigee, &Injection::argument_of_perigee_rad},
-    {"true_anomaly", "rad", &ExpectedInjection::true_anomaly, &Injection::true_anomaly_rad},
+    {"raan", "rad", &ExpectedInjection::raan, &Injection::raan_rad, Scale::circle},
+    {"argument_of_perigee", "rad", &ExpectedInjection::argument_of_perigee, &Injection::argument_of_perigee_rad,
+     Scale::circle},
+    {"true_anomaly", "rad", &ExpectedInjection::true_anomaly, &Injection::true_anomaly_rad, Scale::circle},
 };
 
 // Against the summary's `injection`, the first launch azimuth's.
@@ -219,7 +228,7 @@ std::string describe(const ExpectationResult& result) {
   std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", worst.what, got, shown(worst.expected.value), unit,
                                  significant(shown(worst.allowed), 3), unit);
   if (worst.present && std::isfinite(worst.got)) {
-    text += fmt::format(" (off by {}{})", significant(shown(worst.got - worst.expected.value), 3), unit);
+    text += fmt::format(" (off by {}{})", significant(shown(worst.off), 3), unit);
   }
   return text;
 }

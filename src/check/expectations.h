@@ -18,6 +18,7 @@ struct ValueCheck {
   bool present = false;      // the summary holds the value (a stage not flown does not)
   double got = 0.0;
   ExpectedValue expected;
+  double off = 0.0;          // got - value; for an angle on a circle the shorter way round
   double allowed = 0.0;      // the larger of tolerance and rel_tolerance * |value|
   bool passed = false;       // |got - value| <= allowed
   double miss_ratio = 0.0;   // |got - value| / allowed; +inf when allowed is 0 or got is absent

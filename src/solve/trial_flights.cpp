@@ -64,7 +64,10 @@ FlightOutcome TrialFlights::fly(const std::vector<StageSettings>& stages, std::s
   stage_ends_of_.clear();
   const bool from_launch = first == 0 && last + 1 == stages.size() && start.at_launch;
   if (!from_launch && end_altitudes_m_.empty()) return fly_model(plan_, first, last, start, NoFlightObserver{});
+  // Only a stage's end is kept: every flight loop shows it last, at exactly the stage's duration
+  // (the rows before it would be written and overwritten, 70 a flight on the report's mesh).
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
+    if (stage_time_s != plan_.stages[i].duration_s) return;
     if (!end_altitudes_m_.empty()) end_altitudes_m_[i] = flight_view(plan_, x).altitude_m;
     if (from_launch) stage_ends_[i] = state_record(plan_, i, stage_time_s, time_s, x);
   };

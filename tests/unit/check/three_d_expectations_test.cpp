@@ -73,5 +73,24 @@ TEST(ThreeDExpectations, AnUndefinedValueFailsAndSaysSo) {
             "injection.argument_of_perigee: got undefined (NaN), expected 0 rad ± 7 rad");
 }
 
+// Review finding: a heading of 359.9 deg against an expected 0.1 deg was 359.8 deg off; on a circle
+// it is 0.2 deg off, the shorter way round (longitude, heading, inertial azimuth, raan, argument
+// of perigee, true anomaly).
+TEST(Regression, ExpectedAnglesOnACircleMissTheShorterWayRound) {
+  constexpr double kDeg = M_PI / 180.0;
+  ExpectSettings expect;
+  expect.final = ExpectedState{};
+  expect.final->heading = ExpectedValue{0.1 * kDeg, 0.25 * kDeg, std::nullopt};
+  EXPECT_TRUE(check_expectations(expect, summary(359.9 * kDeg), mission()).passed);
+  expect.final->heading = ExpectedValue{0.1 * kDeg, 0.1 * kDeg, std::nullopt};
+  const ExpectationResult missed = check_expectations(expect, summary(359.9 * kDeg), mission());
+  EXPECT_FALSE(missed.passed);
+  EXPECT_NEAR(missed.worst->off, -0.2 * kDeg, 1e-12);
+  // A line is no circle: 2 pi of crossrange is 2 pi off.
+  expect.final = ExpectedState{};
+  expect.final->crossrange = ExpectedValue{125.0 - 2.0 * M_PI, 1.0, std::nullopt};
+  EXPECT_FALSE(check_expectations(expect, summary(1.5), mission()).passed);
+}
+
 }  // namespace
 }  // namespace ascent
