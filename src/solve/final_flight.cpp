@@ -112,7 +112,7 @@ LossBudget loss_budget(const std::vector<StageSettings>& stages, const LossInteg
 void fly_final_states(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
                       Summary& summary) {
   if (const std::vector<StateRecord>* flown = flights.stage_ends_from_launch(stages)) {
-    for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, (*flown)[i]});
+    for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, (*flown)[i], std::nullopt});
     summary.final = flown->back();
     return;
   }
@@ -126,7 +126,7 @@ void fly_final_states(const MissionSettings& mission, const std::vector<StageSet
     fail_flight(summary, mission, outcome, "");
     return;
   }
-  for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, stage_ends[i]});
+  for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, stage_ends[i], std::nullopt});
   summary.final = stage_ends.back();
 }
 
@@ -168,7 +168,7 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
     fail_flight(summary, mission, outcome, "");
     return;
   }
-  for (std::size_t i = 0; i <= last; ++i) summary.stages.push_back({stages[i].id, stage_ends[i]});
+  for (std::size_t i = 0; i <= last; ++i) summary.stages.push_back({stages[i].id, stage_ends[i], std::nullopt});
   summary.final = stage_ends[last];
   summary.budget = loss_budget(stages, losses);
   if (mission.flight.model == FlightModel::rotating_earth) summary.budget->rotation_m_s = losses.rotation_m_s;

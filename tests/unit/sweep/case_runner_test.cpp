@@ -17,6 +17,7 @@
 
 #include "solve/solve_mission.h"
 #include "flight/flight_plan.h"
+#include "loader/load_mission.h"
 #include "physics/rotating_earth.h"
 #include "sweep/case_runner.h"
 #include "sweep_test_support.h"
@@ -221,13 +222,12 @@ TEST(Regression, VaryMissedVehicleAndLaunchSitePaths) {
 // tilt in the launch plane, an attitude table, the vertical rise. It lives here because this
 // binary's one counting operator new is in this file.
 TEST(RotatingEarthRightHandSide, AllocatesNothing) {
-  MissionSettings m = report_mission("problem-1");
-  m.flight.model = FlightModel::rotating_earth;
-  LaunchSiteSettings site;
-  site.latitude_rad = 0.5;
-  site.azimuths_rad = {1.5};
-  m.launch_site = site;
-  m.stages[2].attitude = AttitudeSettings{{{0.0, 0.2}, {100.0, 0.0}}, {{0.0, 1.5}, {100.0, 1.6}}};
+  // The fixture steers burn1 by pitch and heading tables and burn2 by pitch; coast1 gets a tilt.
+  // (Loaded, not built here: vectors built in this file's functions make GCC mistake the counting
+  // operator new's malloc for a mismatch with its free.)
+  MissionSettings m =
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/tests/fixtures/good/rotating-earth-attitude.yaml");
+  m.stages[1].tilt = TiltSettings{-0.001, 10.0, 30.0};  // open at t = 20 s below
   const FlightPlan plan = make_flight_plan(m, m.stages);
   EciState x = eci_launch_state(m.environment, plan.frame);
   x.velocity_m_s = x.velocity_m_s + Vec3{10.0, 20.0, 30.0};
