@@ -16,7 +16,8 @@ enum class Termination {
   goal_missed,             // the step converged but the goal misses by more than goal_tolerance
   singular_jacobian,       // Newton's method: the goals do not depend independently on the values
   runaway_step,            // a secant step far beyond the guesses' scale (solve/secant.h): not flown
-  integration_failed,      // dopri5: the step size fell to rounding before the tolerance was met
+  integration_failed,      // dopri5: the step size fell to rounding before the tolerance was met;
+                           // RK4 with events: a step could not land on a crossing (too many pieces)
   capability_not_bracketed,  // the capability bracket's lower payload misses the goal, or its upper one reaches it
 };
 

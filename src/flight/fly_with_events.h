@@ -156,6 +156,7 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
           if (target >= cut - 1e-9 * h) target = cut;
           const Rk4EventResult<X> r = rk4.step(rhs, t, x, target, report, list.events, finite);
           if (r.status == Rk4EventStatus::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, r.x);
+          if (r.status == Rk4EventStatus::too_many_pieces) return fail(Termination::integration_failed, t0 + r.t, r.x);
           t = r.t;
           x = r.x;
           stopped = r.status == Rk4EventStatus::stopped_at_event;

@@ -51,6 +51,10 @@ MeshLanding<X> land_on_mesh_step(const FlightPlan& plan, const System& rhs, doub
       out.termination = Termination::non_finite_state;
       return out;
     }
+    if (r.status == Rk4EventStatus::too_many_pieces) {
+      out.termination = Termination::integration_failed;
+      return out;
+    }
     if (r.status != Rk4EventStatus::stopped_at_event) break;
     bool at_apex = false;
     for (const EventHit& hit : r.events) {

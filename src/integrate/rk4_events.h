@@ -71,6 +71,11 @@ enum class Rk4EventStatus {
   reached_target,    // x is x(t_target)
   stopped_at_event,  // an EventAction::stop event: t, x at its crossing (on its far side)
   non_finite_state,  // a trial's state or derivative is not finite: t, x the last good point
+  // More than max_pieces accepted pieces in one step without reaching t_target: t, x the last
+  // piece. A real step ends a few pieces early at most (each event crossed, each estimate short of
+  // one); thousands mean a state so far out (speeds of 1e34 m/s after a wild trial) that every
+  // estimate of the crossing falls short, and the step would creep on for minutes.
+  too_many_pieces,
 };
 
 template <class X>
@@ -88,6 +93,9 @@ class Rk4EventStepper {
       : event_time_tolerance_(event_time_tolerance), event_margin_(event_margin) {}
 
   const Rk4EventStats& stats() const { return stats_; }
+
+  // The pieces one step may take before it gives up (Rk4EventStatus::too_many_pieces).
+  static constexpr std::size_t max_pieces = 1000;
 
   // One mesh step from (t0, x0) to t_target > t0, ended early on every event crossing (and
   // carried on from there to t_target unless the event stops). The observer is called as
@@ -166,7 +174,8 @@ Rk4EventResult<X> Rk4EventStepper::step(const System& f, double t0, const X& x0,
     take_sides(g, g_new);
   };
 
-  while (t < t_target) {
+  for (std::size_t pieces = 0; t < t_target; ++pieces) {
+    if (pieces == max_pieces) return finish(Rk4EventStatus::too_many_pieces);
     const Trial<X> trial = attempt(f, t, x, f0, t_target);
     if (!is_finite(trial.x1)) return finish(Rk4EventStatus::non_finite_state);
     bool straddles = false;

@@ -12,7 +12,8 @@ const char* failure_words(Termination termination) {
     case Termination::mass_exhausted: return "mass exhausted";
     case Termination::non_finite_state: return "the state became non-finite";
     case Termination::integration_failed:
-      return "the adaptive integrator could not meet its tolerance (the step size fell to rounding)";
+      return "the integrator could not complete a step (dopri5's step fell to rounding, or an event crossing "
+             "could not be landed on)";
     default: return termination_name(termination);
   }
 }

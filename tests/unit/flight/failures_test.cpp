@@ -34,6 +34,7 @@
 #include "../../regression/report_vehicle.h"
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
+#include "loader/load_mission.h"
 #include "solve/solve_mission.h"
 
 namespace {
@@ -135,3 +136,21 @@ TEST(FlightFailure, SolveMissionReportsTheFailedStageAndTime) {
 }
 
 }  // namespace
+
+// Fuzz finding (CI's fuzz pass, a Problem 4 with burn2's tilt at -0.0605 rad/s and burn1 on 24
+// steps): a wild secant trial flew coast2 at speeds of 1e34 m/s just below the ground, and every
+// estimate of the ground crossing in an RK4 step fell short, so the step crept on in ever smaller
+// pieces for minutes. A step now gives up after Rk4EventStepper::max_pieces pieces: the trial
+// fails (integration_failed), the target steps back as from any failed trial, and the solve ends.
+TEST(Regression, RkEventStepCreptOnAWildTrial) {
+  const MissionSettings m = load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/rally6/problem-4.yaml",
+                                              {parse_override("burn1.intervals=24"),
+                                               parse_override("burn2.tilt.amplitude=-0.0605")});
+  const Summary s = solve_mission(m);  // returned at all: before the fix this call did not end
+  bool integration_failed = false;
+  for (const TargetResult& t : s.targets)
+    for (const TargetIterate& it : t.iterations)
+      integration_failed = integration_failed || it.failure == Termination::integration_failed;
+  EXPECT_TRUE(integration_failed) << "a trial gave up on its step";
+  EXPECT_EQ(s.termination, Termination::goal_missed) << s.reason;
+}
