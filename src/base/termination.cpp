@@ -17,6 +17,8 @@ const char* termination_name(Termination termination) {
     case Termination::runaway_step: return "runaway_step";
     case Termination::integration_failed: return "integration_failed";
     case Termination::capability_not_bracketed: return "capability_not_bracketed";
+    case Termination::infeasible: return "infeasible";
+    case Termination::not_optimal: return "not_optimal";
   }
   return "unknown";
 }

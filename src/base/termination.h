@@ -19,6 +19,8 @@ enum class Termination {
   integration_failed,      // dopri5: the step size fell to rounding before the tolerance was met;
                            // RK4 with events: a step could not land on a crossing (too many pieces)
   capability_not_bracketed,  // the capability bracket's lower payload misses the goal, or its upper one reaches it
+  infeasible,              // an optimisation found no point that meets every constraint within its tolerance
+  not_optimal,             // an optimisation stopped (its evaluation limit, the solver's failure) short of an optimum
 };
 
 // "ok", "ground_impact", ...: the stable machine-readable name written into summary.json.

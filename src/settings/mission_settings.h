@@ -177,6 +177,63 @@ struct TargetSettings {
   int max_iterations = 50;           // secant updates after the two guesses, or Newton updates
 };
 
+// `optimize`: the largest (or smallest) objective over bounded values, the constraints met. The
+// flights inside are a target's trials (solve/trial.h): every value written through set_values().
+enum class ObjectiveKind {
+  final_mass,  // the mass at the end of the last stage
+  final_time,  // the time from launch at the end of the last stage
+  payload,     // the vehicle form's `vehicle.payload` (one of the variables)
+  goal,        // a goal quantity at the end of a stage
+};
+
+struct OptimizeObjective {
+  bool maximize = true;               // `maximize:`; false for `minimize:`
+  ObjectiveKind kind = ObjectiveKind::final_mass;
+  GoalKind goal = GoalKind::mass;     // ObjectiveKind::goal
+  std::size_t at_stage_index = 0;     // ObjectiveKind::goal: at the end of this stage (`at`)
+};
+
+// A decision variable: any number of the mission by its path (loader/number_paths.h), within
+// [min, max] (SI, of the path's kind), from `start`.
+struct OptimizeVariable {
+  std::string path;  // as written: "burn1.attitude.pitch.2", "vehicle.payload", "launch_site.azimuth"
+  double start = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// Flight maxima a path constraint bounds, over the final flight's rows as `events` reports them.
+enum class FlightLimit { max_dynamic_pressure, max_acceleration };
+
+struct OptimizeConstraint {
+  enum class Form {
+    equal,    // goal at the end of `at` == value, within tolerance
+    bounded,  // min <= goal at the end of `at` <= max (either may be absent)
+    limit,    // the flight's maximum of `limit` <= value
+  };
+  Form form = Form::equal;
+  GoalKind goal = GoalKind::altitude;  // equal, bounded
+  std::size_t at_stage_index = 0;      // equal, bounded
+  FlightLimit limit = FlightLimit::max_dynamic_pressure;  // limit
+  double value = 0.0;                  // equal: the goal value; limit: the largest allowed (Pa, m/s^2)
+  std::optional<double> min;           // bounded
+  std::optional<double> max;
+  // How far outside the constraint the result may lie, SI: default the goal's default
+  // goal_tolerance (1e-6 rad, 1 m, 1e-3 m/s, ...), or for a limit 1e-6 of the limit.
+  double tolerance = 0.0;
+};
+
+enum class OptimizeMethod { slsqp, ipopt };
+
+struct OptimizeSettings {
+  OptimizeObjective objective;
+  std::vector<OptimizeVariable> vary;           // one or more
+  std::vector<OptimizeConstraint> constraints;  // zero or more, in the file's order
+  OptimizeMethod method = OptimizeMethod::slsqp;
+  double tolerance = 1e-9;    // relative on the objective
+  int max_evaluations = 20000;  // flights, the finite differences' included
+};
+
 // Where Eq. (25)-(26) take the launch: the summary's `injection` and injection-table.csv.
 enum class AzimuthForm { value, list, range };
 struct LaunchSiteSettings {
@@ -267,6 +324,7 @@ struct MissionSettings {
   // write it through set_values() (solve/set_values.h), which derives them again.
   std::optional<VehicleSettings> vehicle;
   std::optional<CapabilitySettings> capability;  // solve for the largest payload instead
+  std::optional<OptimizeSettings> optimize;      // optimise instead (never with targets)
 };
 
 }  // namespace ascent

@@ -56,6 +56,8 @@ struct SolveObservers {
   bool final_flight_details = true;
   // With a capability block: each payload flown, after its targeting (solve/payload_capability.h).
   std::function<void(const CapabilityTrial&)> on_capability_trial;
+  // With an optimize block: after each of the solver's iterations (solve/optimize.h).
+  std::function<void(const OptimizationProgress&)> on_optimization_progress;
 };
 
 Summary solve_mission(const MissionSettings& mission, const SolveObservers& observers = {});

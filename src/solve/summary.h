@@ -101,6 +101,43 @@ struct CapabilityResult {
   std::vector<CapabilityTrial> trials;  // in the order flown: the bracket's ends, then each bisection
 };
 
+// An optimisation's outcome (solve/optimize.h): the point reported, the optimum or, when no
+// feasible one was found, the least infeasible point.
+struct OptimizationVariable {
+  std::string path;  // as written
+  double value = 0.0, min = 0.0, max = 0.0;  // SI
+  bool at_bound = false;  // within 1e-9 of the range [min, max] of min or max
+};
+
+struct OptimizationConstraint {
+  std::string at;    // the stage id; empty for a flight limit
+  std::string goal;  // the goal's key, or max_dynamic_pressure / max_acceleration
+  double value = 0.0;      // the goal quantity (or the flight's maximum), SI
+  double violation = 0.0;  // how far outside the constraint, SI; 0 when it holds exactly
+  double tolerance = 0.0;  // the violation it may have, SI
+  bool met() const { return violation <= tolerance; }
+};
+
+struct OptimizationResult {
+  std::string status;          // "optimal", "infeasible", "max_evaluations", "interrupted", "failed"
+  std::string objective;       // "final_mass", "final_time", "payload", or the goal's key
+  bool maximize = true;
+  double objective_value = 0.0;  // SI
+  int iterations = 0;            // the solver's major iterations
+  int evaluations = 0;           // flights flown, the finite differences' included
+  double seconds_per_flight = 0.0;  // not written into data files (not deterministic)
+  std::vector<OptimizationVariable> variables;
+  std::vector<OptimizationConstraint> constraints;
+};
+
+// One step of an optimisation, for the live progress line.
+struct OptimizationProgress {
+  int iteration = 0;
+  int evaluations = 0;
+  double objective_value = 0.0;  // SI, of the latest point with its gradient
+  double max_violation = 0.0;    // the largest violation over its tolerance (<= 1: every constraint met)
+};
+
 struct Summary {
   std::string mission;
   FlightModel flight_model = FlightModel::planar;  // rotating_earth: the 3-D keys are in every state
@@ -118,6 +155,7 @@ struct Summary {
   // With a launch_site, of the final flight: one per launch azimuth, in the order given.
   std::vector<Injection> injections;
   std::optional<CapabilityResult> capability;  // with a capability block
+  std::optional<OptimizationResult> optimization;  // with an optimize block
 
   bool ok() const { return termination == Termination::ok; }
 };
