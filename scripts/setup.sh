@@ -17,13 +17,14 @@ done
 
 cd "$(dirname "$0")/.."
 
-# Build: yaml-cpp, CLI11, fmt (GoogleTest and Google Benchmark come with the base toolchain).
+# Build: yaml-cpp, CLI11, fmt, NLopt (the optimiser; GoogleTest and Google Benchmark come with the base toolchain).
 # Tests: the independent YAML 1.2 reader and schema validator, plotting, shell linting.
 # Throughput: Google Benchmark, valgrind (callgrind's instruction counts), GNU parallel (the sweep recipe).
 # locales: the source of the decimal-comma locale that Quantity.ParsingIgnoresTheLocale builds.
 packages=(
   cmake g++ libyaml-cpp-dev libcli11-dev libfmt-dev libgtest-dev
   python3-ruamel.yaml python3-jsonschema python3-matplotlib locales
+  libnlopt-dev
   libbenchmark-dev valgrind parallel shellcheck
 )
 

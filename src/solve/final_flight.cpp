@@ -12,12 +12,11 @@
 #include "physics/state.h"
 #include "settings/staging_mass.h"
 #include "solve/flight_failure.h"
+#include "solve/flight_loads.h"
 #include "solve/goal_point.h"
 
 namespace ascent {
 namespace {
-
-constexpr double kStandardGravity_m_s2 = 9.80665;
 
 // What every row carries, whichever model flew it: the point and the budget so far.
 TrajectoryRow row_of(std::size_t i, const StateRecord& point, const LossIntegrals& losses) {
@@ -43,11 +42,7 @@ TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage
   row.lift_n = f.lift_per_sin_alpha_n * std::sin(f.alpha_rad);
   row.mach = f.mach;
   row.dynamic_pressure_pa = f.dynamic_pressure_pa;
-  // The sensed acceleration: thrust along the axis (at alpha to the flight path), drag against
-  // the flight path, lift across it; gravity excluded.
-  const double along = row.thrust_n * std::cos(row.alpha_rad) - row.drag_n;
-  const double across = row.thrust_n * std::sin(row.alpha_rad) + row.lift_n;
-  row.acceleration_g = std::hypot(along, across) / point.mass_kg / kStandardGravity_m_s2;
+  row.acceleration_g = sensed_acceleration_m_s2(f, point.mass_kg) / kStandardGravity_m_s2;
   return row;
 }
 

@@ -1,5 +1,7 @@
 #include "solve/goal_point.h"
 
+#include <cmath>
+
 #include "analysis/inertial_orbit.h"
 #include "analysis/injection.h"
 
@@ -12,20 +14,25 @@ Injection flown_injection(const EnvironmentSettings& environment, const StateRec
   return injection;
 }
 
+Injection injection_at_end(const MissionSettings& mission, const StateRecord& state, double rotation_altitude_m) {
+  const LaunchSiteSettings& site = mission.launch_site.value();
+  if (mission.flight.model == FlightModel::rotating_earth) {
+    return flown_injection(mission.environment, state, site.azimuths_rad.front());
+  }
+  const InjectionSite planar{site.latitude_rad, rotation_altitude_m, mission.environment.gravitational_parameter_m3_s2,
+                             mission.environment.earth_radius_m, mission.environment.rotation_rate_rad_s};
+  return injection_at(planar, state, site.azimuths_rad.front());
+}
+
 GoalPoint goal_point(const MissionSettings& mission, const TrialFlights& flights, const FlightOutcome& outcome,
                      bool with_injection) {
   GoalPoint point;
   point.state = end_record(flights.plan(), outcome);
   if (!with_injection || !mission.launch_site) return point;
-  const LaunchSiteSettings& site = *mission.launch_site;
-  if (mission.flight.model == FlightModel::rotating_earth) {
-    point.injection = flown_injection(mission.environment, point.state, site.azimuths_rad.front());
-    return point;
-  }
-  const InjectionSite planar{site.latitude_rad, flights.end_altitude_m(site.rotation_stage_index),
-                             mission.environment.gravitational_parameter_m3_s2, mission.environment.earth_radius_m,
-                             mission.environment.rotation_rate_rad_s};
-  point.injection = injection_at(planar, point.state, site.azimuths_rad.front());
+  const double y1 = mission.flight.model == FlightModel::planar
+                        ? flights.end_altitude_m(mission.launch_site->rotation_stage_index)
+                        : std::nan("");
+  point.injection = injection_at_end(mission, point.state, y1);
   return point;
 }
 

@@ -13,6 +13,10 @@ namespace ascent {
 // The orbit of a 3-D state record (its ECI position and velocity), launched at `azimuth_rad`.
 Injection flown_injection(const EnvironmentSettings& environment, const StateRecord& record, double azimuth_rad);
 
+// The injection a goal reads at `state` (the end of a stage): the flown orbit in the 3-D model,
+// Eq. (25)-(26) with y1 = `rotation_altitude_m` in the planar one. The mission has a launch_site.
+Injection injection_at_end(const MissionSettings& mission, const StateRecord& state, double rotation_altitude_m);
+
 GoalPoint goal_point(const MissionSettings& mission, const TrialFlights& flights, const FlightOutcome& outcome,
                      bool with_injection);
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "loader/field_table.h"
 #include "solve/stage_parameter.h"
 #include "vehicle/derive_stages.h"
 
@@ -25,6 +26,18 @@ std::string derive_again(const VehicleSettings& vehicle, std::vector<StageSettin
 }
 
 }  // namespace
+
+std::optional<MissionValue> mission_value_of(const loader::NumberPath& path, double value) {
+  if (path.in_stage()) {
+    std::optional<StageParameter> parameter = loader::varied_parameter_of(path.suffix());
+    if (!parameter) return std::nullopt;
+    parameter->stage_index = path.stage_index();
+    return MissionValue::stage(*parameter, value);
+  }
+  if (!path.in_vehicle()) return std::nullopt;
+  if (path.route.size() == 1) return MissionValue::payload(value);  // the vehicle block's own number
+  return MissionValue::of_vehicle_stage(path.route.back().item, path.field->number, value);
+}
 
 std::string set_values(std::vector<StageSettings>& stages, VehicleSettings* vehicle,
                        const std::vector<MissionValue>& values, RangeChecks checks) {

@@ -7,9 +7,11 @@
 // remember to derive.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "loader/number_paths.h"
 #include "loader/settings_access.h"
 #include "settings/mission_settings.h"
 
@@ -31,6 +33,11 @@ struct MissionValue {
     return {Place::vehicle_stage, {}, value, stage, member};
   }
 };
+
+// The value at `path` as set_values() writes it, when it is a stage of motion's value a target may
+// vary or one of the vehicle's (those the vehicle form derives its stages from, or that the
+// derivation rewrites); none for the rest, which the path writes itself.
+std::optional<MissionValue> mission_value_of(const loader::NumberPath& path, double value);
 
 // Which ranges set_values() checks besides the derivation. Their order is part of the messages: a
 // value that breaks both its stage's range and the vehicle's propellant (a burn longer than the

@@ -8,6 +8,7 @@
 #include "solve/final_flight.h"
 #include "solve/flight_failure.h"
 #include "solve/newton_target.h"
+#include "solve/optimize.h"
 #include "solve/payload_capability.h"
 #include "solve/secant_target.h"
 #include "solve/trial.h"
@@ -18,6 +19,7 @@ namespace ascent {
 Summary solve_mission(const MissionSettings& mission, const SolveObservers& observers) {
   // The payload capability solves this whole pipeline once per payload (without the block).
   if (mission.capability) return solve_payload_capability(mission, observers);
+  if (mission.optimize) return solve_optimization(mission, observers);
   Summary summary;
   summary.mission = mission.name;
   summary.flight_model = mission.flight.model;

@@ -25,14 +25,16 @@ std::string out_of_range_text(const TargetSettings& target, const std::vector<do
   return fmt::format("trial values ({}) are out of range: {}", values_text(target, values), problem);
 }
 
-// A residual of an angle on a circle (raan, argument of perigee, longitude, heading), to
-// (-pi, pi]: 359 deg against a goal of 1 deg misses by -2 deg, not 358.
-double wrapped_angle_rad(double residual) {
+}  // namespace
+
+double goal_residual(GoalKind kind, double got, double value) {
+  const double residual = got - value;
+  if (!loader::goal_spec(kind).circular) return residual;
+  // An angle on a circle (raan, argument of perigee, longitude, heading), to (-pi, pi]: 359 deg
+  // against a goal of 1 deg misses by -2 deg, not 358.
   const double wrapped = std::remainder(residual, 2.0 * M_PI);
   return wrapped == -M_PI ? M_PI : wrapped;
 }
-
-}  // namespace
 
 TargetTrials::TargetTrials(const MissionSettings& mission, std::size_t target_index,
                            const std::vector<StageSettings>& stages, const StoredState& stored, TrialFlights& flights)
@@ -55,9 +57,8 @@ const TrialResult& TargetTrials::fly(const std::vector<double>& values) {
   }
   const GoalPoint point = goal_point(mission_, flights_, outcome, reads_injection_);
   for (std::size_t i = 0; i < target_.goals.size(); ++i) {
-    const loader::GoalSpec& goal = loader::goal_spec(target_.goals[i].kind);
-    const double residual = goal.of(point) - target_.goals[i].value;
-    result_.residuals[i] = goal.circular ? wrapped_angle_rad(residual) : residual;
+    const TargetGoal& goal = target_.goals[i];
+    result_.residuals[i] = goal_residual(goal.kind, loader::goal_spec(goal.kind).of(point), goal.value);
   }
   result_.failure.reset();
   result_.failure_reason.clear();

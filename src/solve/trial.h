@@ -85,6 +85,10 @@ class TargetTrials {
   std::vector<Failure> log_;  // one per trial flown
 };
 
+// A goal's residual: the goal quantity `got` less its `value`, SI; for an angle on a circle
+// (GoalSpec::circular) wrapped to (-pi, pi].
+double goal_residual(GoalKind kind, double got, double value);
+
 // "burn1.tilt.amplitude = -0.006 rad/s, burn2.tilt.amplitude = -0.007 rad/s": a target's values as
 // its messages name them.
 std::string values_text(const TargetSettings& target, const std::vector<double>& values);

@@ -159,11 +159,7 @@ double read_value(const MissionSettings& mission, const SettingsPath& path) {
 
 std::optional<MissionValue> mission_value(const SettingsPath& path, double value) {
   if (path.place != Place::number) return std::nullopt;
-  const loader::NumberPath& p = path.number;
-  if (const auto parameter = stage_parameter_of(p)) return MissionValue::stage(*parameter, value);
-  if (!p.in_vehicle()) return std::nullopt;
-  if (p.route.size() == 1) return MissionValue::payload(value);  // the vehicle block's own number
-  return MissionValue::of_vehicle_stage(p.route.back().item, p.field->number, value);
+  return mission_value_of(path.number, value);
 }
 
 void write_value(MissionSettings& mission, const SettingsPath& path, double value) {
