@@ -119,6 +119,9 @@ class Optimizer {
   void progress();
 
   static double objective_callback(unsigned n, const double* u, double* gradient, void* self);
+  static double restoration_callback(unsigned n, const double* u, double* gradient, void* self);
+  nlopt_result restore_feasibility(std::vector<double>& u);
+  nlopt_result optimize_from(std::vector<double>& u);
   static void equality_callback(unsigned m, double* result, unsigned n, const double* u, double* gradient, void* self);
   static void inequality_callback(unsigned m, double* result, unsigned n, const double* u, double* gradient,
                                   void* self);
@@ -135,7 +138,11 @@ class Optimizer {
   std::vector<ScaledConstraint> equalities_, inequalities_;
   double step_ = 1e-4;
   double objective_scale_ = 1.0;
-  double failed_objective_ = 1.0;  // what a point that does not fly returns (scaled): worse than any seen
+  // What a point that does not fly returns (scaled): worse than any seen, so that the solver's line
+  // search steps back from it.
+  double failed_objective_ = 1.0;
+  double failed_constraint_ = 10.0;
+  double failed_squares_ = 1.0;
 
   nlopt_opt opt_ = nullptr;
   std::exception_ptr exception_;
@@ -172,8 +179,8 @@ Flown Optimizer::fly(const std::vector<double>& u) {
   flight_time_ += Clock::now() - started;
   if (!f.measure.flew()) {
     f.objective = failed_objective_;
-    f.equal.assign(equalities_.size(), 1.0);
-    f.inequal.assign(inequalities_.size(), 1.0);
+    f.equal.assign(equalities_.size(), failed_constraint_);
+    f.inequal.assign(inequalities_.size(), failed_constraint_);
     f.worst_violation = std::numeric_limits<double>::infinity();
     return f;
   }
@@ -194,6 +201,8 @@ Flown Optimizer::fly(const std::vector<double>& u) {
     const OptimizeConstraint& c = settings_.constraints[i];
     f.worst_violation = std::max(f.worst_violation, violation_of(c, f.measure.constraint_values[i]) / c.tolerance);
   }
+  for (double c : f.equal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (std::fabs(c) + 1.0));
+  for (double c : f.inequal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (c + 1.0));
   if (f.worst_violation <= 1.0) {
     if (!best_feasible_ || f.objective < best_feasible_->objective) best_feasible_ = f;
   } else if (!least_infeasible_ || f.worst_violation < least_infeasible_->worst_violation) {
@@ -302,6 +311,50 @@ double Optimizer::objective_callback(unsigned n, const double* u, double* gradie
   return value;
 }
 
+// Half the sum of the squared scaled violations: least squares on the constraints, bounds alone.
+double Optimizer::restoration_callback(unsigned n, const double* u, double* gradient, void* self) {
+  auto* o = static_cast<Optimizer*>(self);
+  double value = o->failed_squares_;
+  o->guarded([&] {
+    const Flown& f = o->centre(std::vector<double>(u, u + n), gradient != nullptr);
+    if (gradient) std::fill(gradient, gradient + n, 0.0);
+    if (!f.measure.flew()) {
+      value = o->failed_squares_;
+      return;
+    }
+    value = 0.0;
+    auto add = [&](double c, const double* row) {
+      value += 0.5 * c * c;
+      if (gradient)
+        for (unsigned j = 0; j < n; ++j) gradient[j] += c * row[j];
+    };
+    for (std::size_t i = 0; i < f.equal.size(); ++i) add(f.equal[i], &o->equal_jacobian_[i * n]);
+    for (std::size_t i = 0; i < f.inequal.size(); ++i)
+      if (f.inequal[i] > 0.0) add(f.inequal[i], &o->inequal_jacobian_[i * n]);
+    o->failed_squares_ = std::max(o->failed_squares_, 10.0 * value + 1.0);
+    if (f.worst_violation <= 1.0) nlopt_force_stop(o->opt_);  // feasible: the optimisation proper starts here
+  });
+  return value;
+}
+
+// From an infeasible start, a feasible point first: SLSQP on the constraints' least squares. An
+// optimiser that starts far outside its constraints (a user's guess) otherwise meets linearised
+// constraints it cannot satisfy and stalls; the squares always have a descent direction.
+nlopt_result Optimizer::restore_feasibility(std::vector<double>& u) {
+  const unsigned n = static_cast<unsigned>(u.size());
+  opt_ = nlopt_create(NLOPT_LD_SLSQP, n);
+  const std::vector<double> lower(n, 0.0), upper(n, 1.0);
+  nlopt_set_lower_bounds(opt_, lower.data());
+  nlopt_set_upper_bounds(opt_, upper.data());
+  nlopt_set_min_objective(opt_, restoration_callback, this);
+  nlopt_set_ftol_rel(opt_, 1e-14);
+  double minimum = 0.0;
+  const nlopt_result code = nlopt_optimize(opt_, u.data(), &minimum);
+  nlopt_destroy(opt_);
+  opt_ = nullptr;
+  return code;
+}
+
 void Optimizer::equality_callback(unsigned m, double* result, unsigned n, const double* u, double* gradient,
                                   void* self) {
   auto* o = static_cast<Optimizer*>(self);
@@ -373,6 +426,31 @@ std::string worst_constraint_text(const MissionSettings& mission, const Optimiza
                      worst->violation, unit, worst->tolerance, unit);
 }
 
+// SLSQP on the problem itself, from `u` (left at the solver's last point).
+nlopt_result Optimizer::optimize_from(std::vector<double>& u) {
+  const std::size_t n = u.size();
+  opt_ = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
+  const std::vector<double> lower(n, 0.0), upper(n, 1.0);
+  nlopt_set_lower_bounds(opt_, lower.data());
+  nlopt_set_upper_bounds(opt_, upper.data());
+  nlopt_set_min_objective(opt_, objective_callback, this);
+  if (!equalities_.empty()) {
+    const std::vector<double> tol(equalities_.size(), 0.0);
+    nlopt_add_equality_mconstraint(opt_, static_cast<unsigned>(equalities_.size()), equality_callback, this, tol.data());
+  }
+  if (!inequalities_.empty()) {
+    const std::vector<double> tol(inequalities_.size(), 0.0);
+    nlopt_add_inequality_mconstraint(opt_, static_cast<unsigned>(inequalities_.size()), inequality_callback, this,
+                                     tol.data());
+  }
+  nlopt_set_ftol_rel(opt_, settings_.tolerance);
+  double minimum = 0.0;
+  const nlopt_result code = nlopt_optimize(opt_, u.data(), &minimum);
+  nlopt_destroy(opt_);
+  opt_ = nullptr;
+  return code;
+}
+
 Summary Optimizer::run() {
   const std::size_t n = settings_.vary.size();
   std::vector<double> u(n);
@@ -400,25 +478,14 @@ Summary Optimizer::run() {
     }
   }
 
-  opt_ = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
-  const std::vector<double> lower(n, 0.0), upper(n, 1.0);
-  nlopt_set_lower_bounds(opt_, lower.data());
-  nlopt_set_upper_bounds(opt_, upper.data());
-  nlopt_set_min_objective(opt_, objective_callback, this);
-  if (!equalities_.empty()) {
-    const std::vector<double> tol(equalities_.size(), 0.0);
-    nlopt_add_equality_mconstraint(opt_, static_cast<unsigned>(equalities_.size()), equality_callback, this, tol.data());
+  if (cached_.worst_violation > 1.0 && !settings_.constraints.empty()) {
+    restore_feasibility(u);
+    if (exception_) std::rethrow_exception(exception_);
+    if (budget_spent_) u = (least_infeasible_ ? *least_infeasible_ : cached_).u;
+    if (best_feasible_) u = best_feasible_->u;  // the first feasible point: the restoration stopped there
   }
-  if (!inequalities_.empty()) {
-    const std::vector<double> tol(inequalities_.size(), 0.0);
-    nlopt_add_inequality_mconstraint(opt_, static_cast<unsigned>(inequalities_.size()), inequality_callback, this,
-                                     tol.data());
-  }
-  nlopt_set_ftol_rel(opt_, settings_.tolerance);
-  double minimum = 0.0;
-  const nlopt_result code = nlopt_optimize(opt_, u.data(), &minimum);
-  nlopt_destroy(opt_);
-  opt_ = nullptr;
+
+  const nlopt_result code = budget_spent_ ? NLOPT_MAXEVAL_REACHED : optimize_from(u);
   if (exception_) std::rethrow_exception(exception_);
 
   // The solver's last point, flown (it is the cached centre unless the budget ran out first).
