@@ -18,12 +18,13 @@ done
 cd "$(dirname "$0")/.."
 
 # Build: yaml-cpp, CLI11, fmt (GoogleTest and Google Benchmark come with the base toolchain).
-# Tests: the independent YAML 1.2 reader and schema validator, plotting, shell linting.
+# Tests: the independent YAML 1.2 reader and schema validator, plotting, the independent re-flight
+# (scripts/check/reflight.py: scipy), shell linting.
 # Throughput: Google Benchmark, valgrind (callgrind's instruction counts), GNU parallel (the sweep recipe).
 # locales: the source of the decimal-comma locale that Quantity.ParsingIgnoresTheLocale builds.
 packages=(
   cmake g++ libyaml-cpp-dev libcli11-dev libfmt-dev libgtest-dev
-  python3-ruamel.yaml python3-jsonschema python3-matplotlib locales
+  python3-ruamel.yaml python3-jsonschema python3-matplotlib python3-scipy locales
   libbenchmark-dev valgrind parallel shellcheck
 )
 

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# scripts/check/reflight.py against the program. Reference: the interface spec's "3-D flight over
+# a rotating Earth" and "More models", which the re-flight implements on its own (not from
+# src/physics). missions/benchmarks/delta-iii.yaml is solved; its mission-resolved.yaml flown
+# again by the script must agree with summary.json (every stage end and the final state) and the
+# last trajectory row's ECI state to 1e-8 relative (measured: ~1e-11; the program flies dopri5 at
+# 1e-10, the script DOP853 at 1e-12). The comparison must also see a difference: against the
+# summary of a flight with one attitude node moved by 0.01 deg it exits 1. --orbit holds for the
+# elements ascent reports and fails for Betts' target, which the hand-made guess does not reach;
+# a mission outside the script's subset (a tilt window) exits 2 and names the feature.
+source "$(dirname "$0")/lib.sh"
+
+cd "$SOURCE_DIR" || exit 2
+REFLIGHT=(scripts/check/reflight.py)
+"$PYTHON" -c 'import scipy, ruamel.yaml' 2>/dev/null ||
+  { echo "FAIL: $PYTHON lacks scipy or ruamel.yaml: run scripts/setup.sh (python3-scipy, python3-ruamel.yaml)" >&2; exit 1; }
+
+mission=missions/benchmarks/delta-iii.yaml
+run solve "$ASCENT" solve "$mission" --out "$SCRATCH/delta"
+expect_status solve 0
+
+run agree "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --summary "$SCRATCH/delta/summary.json" \
+  --tolerance 1e-8
+expect_status agree 0
+expect_out_contains agree "summary: agrees"
+expect_out_contains agree "end of phase3:"
+expect_out_contains agree "trajectory.csv last row"
+expect_out_contains agree "final mass      7845.42857143 kg"
+
+# One node moved by 0.01 deg: the re-flight of the unchanged mission must now disagree.
+run moved "$ASCENT" solve "$mission" --out "$SCRATCH/moved" --set "phase2.attitude.pitch.2=26.01 deg"
+expect_status moved 0
+run disagree "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --summary "$SCRATCH/moved/summary.json" \
+  --tolerance 1e-8
+expect_status disagree 1
+expect_out_contains disagree "summary: DISAGREES"
+
+# --orbit: the elements ascent itself reports hold; Betts' target orbit does not (a guess).
+elements=$(json_field "$SCRATCH/delta/summary.json" \
+  '",".join(repr(d["injection"][k]) for k in ("semi_major_axis_km", "eccentricity", "inclination_deg", "raan_deg", "argument_of_perigee_deg"))')
+run orbit_own "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --orbit "$elements"
+expect_status orbit_own 0
+expect_out_contains orbit_own "orbit: holds"
+run orbit_betts "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --orbit 24361.14,0.7308,28.5,269.8,130.5
+expect_status orbit_betts 1
+expect_out_contains orbit_betts "orbit: DOES NOT HOLD"
+
+# Outside the subset: exit 2, naming the feature.
+run solve_tilt "$ASCENT" solve missions/rotating-earth/cape-canaveral-due-east.yaml --out "$SCRATCH/cape"
+expect_status solve_tilt 0
+run tilt "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/cape/mission-resolved.yaml"
+expect_status tilt 2
+expect_err_contains tilt "tilt"
+run bad_orbit "$PYTHON" "${REFLIGHT[@]}" "$mission" --orbit 1,2,3
+expect_status bad_orbit 2
+
+finish
