@@ -16,16 +16,17 @@ description: >-
   (no warning); max q 35.3 kPa at 55 s, max acceleration 3.80 g. No expect block yet: the
   optimize block and what it must reach come with the optimiser.
 
-# The data (Betts, Table 6.x; PSOPT examples/launch):
+# The data (Betts section 6.15; the same numbers in PSOPT examples/launch):
 #   solid booster (x9): 19290 kg each, 17010 kg of it propellant (dry 2280 kg), 628500 N, 75.2 s
 #   stage 1:           104380 kg, 95550 kg propellant (dry 8830 kg), 1083100 N, 261 s
 #   stage 2:            19300 kg, 16820 kg propellant (dry 2480 kg), 110094 N, 700 s (at most)
 #   payload:             4164 kg
 # Thrust is constant (no back-pressure loss: thrust_ratio 1, whatever the atmosphere's pressure);
 # each engine group's mass flow is its propellant over its burn time:
-#   booster 17010 / 75.2 = 226.19680851063830 kg/s, stage 1 95550 / 261 = 366.09195402298851 kg/s,
-#   stage 2 16820 / 700 = 24.028571428571429 kg/s.
-# The numbers below were computed in exact rational arithmetic and printed to 17 digits.
+#   booster 17010 / 75.2 = 226.1968085106383 kg/s, stage 1 95550 / 261 = 366.0919540229885 kg/s,
+#   stage 2 16820 / 700 = 24.02857142857143 kg/s.
+# The numbers below were computed in exact rational arithmetic, then written as the shortest
+# decimal that reads back to the nearest double.
 
 flight:
   model: rotating_earth
@@ -80,13 +81,13 @@ stages:
       pitch: [[0 s, 28 deg], [75.2 s, 26 deg]]
       heading: [[0 s, 90.6 deg], [75.2 s, 90.6 deg]]
   # 150.4 - 261 s: the last three spent boosters dropped (3 x 2280 = 6840 kg); stage 1 alone.
-  #   initial mass 158183.885... - 1044.682... x 75.2 - 6840 = 6332188/87 = 72783.770114942529 kg
-  #   mass flow 95550 / 261 = 31850/87 = 366.09195402298851 kg/s
+  #   initial mass 158183.885... - 1044.682... x 75.2 - 6840 = 6332188/87 = 72783.77011494253 kg
+  #   mass flow 95550 / 261 = 31850/87 = 366.0919540229885 kg/s
   #   thrust 1083100 N; it ends at 4164 + 19300 + 8830 = 32294 kg, stage 1 empty
   - id: phase3
     duration: 110.6 s
-    initial_mass: 72783.770114942529 kg
-    mass_flow: 366.09195402298851 kg/s
+    initial_mass: 72783.77011494253 kg
+    mass_flow: 366.0919540229885 kg/s
     vacuum_thrust: 1083100 N
     thrust_ratio: 1
     diameter: 4 m
@@ -96,12 +97,12 @@ stages:
       heading: [[0 s, 90.6 deg], [110.6 s, 93 deg]]
   # from 261 s: stage 1's dry mass dropped (8830 kg); stage 2 to a free final time (at most 700 s).
   #   initial mass 32294 - 8830 = 4164 + 19300 = 23464 kg
-  #   mass flow 16820 / 700 = 841/35 = 24.028571428571429 kg/s
+  #   mass flow 16820 / 700 = 841/35 = 24.02857142857143 kg/s
   #   thrust 110094 N; the duration is the guess the optimiser starts from
   - id: phase4
     duration: 650 s
     initial_mass: 23464 kg
-    mass_flow: 24.028571428571429 kg/s
+    mass_flow: 24.02857142857143 kg/s
     vacuum_thrust: 110094 N
     thrust_ratio: 1
     diameter: 4 m
