@@ -11,7 +11,9 @@ endif()
 find_package(yaml-cpp REQUIRED)   # Debian's 0.7 exports the target as plain `yaml-cpp`
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(NLopt REQUIRED)     # libnlopt-dev: the optimiser's SLSQP (solve/optimize.h)
+find_package(NLopt REQUIRED)     # libnlopt-dev: the optimiser's SLSQP (solve/nlp_solvers.h)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # coinor-libipopt-dev: the optimiser's IPOPT
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -40,7 +42,7 @@ list(REMOVE_ITEM ASCENT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(ascent_core STATIC ${ASCENT_SOURCES})
 target_include_directories(ascent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(ascent_core PUBLIC ASCENT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(ascent_core PUBLIC yaml-cpp fmt::fmt CLI11::CLI11 NLopt::nlopt)
+target_link_libraries(ascent_core PUBLIC yaml-cpp fmt::fmt CLI11::CLI11 NLopt::nlopt PkgConfig::IPOPT)
 
 add_executable(ascent src/main.cpp)
 target_link_libraries(ascent PRIVATE ascent_core)

@@ -1,11 +1,6 @@
-// Optimal ascent: the `optimize` block solved by a nonlinear-programming solver (NLopt's SLSQP),
-// over the mission's own flights. The solver sees a scaled problem: each variable mapped onto
-// [0, 1] by its bounds, the objective divided by its size at the start, each constraint by a
-// scale of its kind (the Earth's radius for a length, the circular speed at the surface for a
-// speed, 1 rad for an angle, the launch mass for a mass, the limit itself for a flight limit), so
-// that nothing depends on the units a mission is written in. Gradients are finite differences:
-// central, or one-sided of second order at a bound, with a step per variable of the cube root of
-// the flight's noise (the integrator's tolerance) times its range.
+// Optimal ascent: the `optimize` block solved by a nonlinear-programming solver from Debian
+// (NLopt's SLSQP by default, or IPOPT: solve/nlp_solvers.h) on the scaled problem of
+// solve/scaled_problem.h, whose every point is one of the mission's own flights.
 #pragma once
 
 #include "settings/mission_settings.h"

@@ -1,0 +1,123 @@
+// IPOPT 3.11 (its C interface) on the scaled problem (solve/nlp_solvers.h): the variables bounded
+// on [0, 1], the equalities g = 0 and the inequalities g <= 0 as one constraint vector with dense
+// finite-difference Jacobians, and a limited-memory quasi-Newton Hessian (no second derivatives).
+// A point that does not fly is an evaluation error, which IPOPT answers by cutting its step.
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <IpStdCInterface.h>
+
+#include "solve/nlp_solvers.h"
+
+namespace ascent {
+namespace {
+
+ScaledProblem& of(UserDataPtr data) { return *static_cast<ScaledProblem*>(data); }
+
+// A callback's body: TRUE when it gave values, FALSE when the point did not fly or the solver
+// must stop (the intermediate callback then ends the run).
+template <class F>
+Bool evaluated(ScaledProblem& problem, const Number* u, Index n, bool derivatives, F&& give) {
+  bool flew = false;
+  const bool going = problem.guarded([&] {
+    const ScaledPoint& p = problem.at(std::vector<double>(u, u + n), derivatives);
+    flew = p.measure.flew();
+    if (flew) give(p);
+  });
+  return going && flew ? TRUE : FALSE;
+}
+
+Bool objective(Index n, Number* u, Bool, Number* value, UserDataPtr data) {
+  return evaluated(of(data), u, n, false, [&](const ScaledPoint& p) { *value = p.objective; });
+}
+
+Bool objective_gradient(Index n, Number* u, Bool, Number* gradient, UserDataPtr data) {
+  ScaledProblem& problem = of(data);
+  return evaluated(problem, u, n, true, [&](const ScaledPoint&) {
+    std::copy(problem.objective_gradient().begin(), problem.objective_gradient().end(), gradient);
+  });
+}
+
+Bool constraints(Index n, Number* u, Bool, Index, Number* g, UserDataPtr data) {
+  return evaluated(of(data), u, n, false, [&](const ScaledPoint& p) {
+    std::copy(p.equal.begin(), p.equal.end(), g);
+    std::copy(p.inequal.begin(), p.inequal.end(), g + p.equal.size());
+  });
+}
+
+Bool constraint_jacobian(Index n, Number* u, Bool, Index m, Index, Index* rows, Index* columns, Number* values,
+                         UserDataPtr data) {
+  if (values == nullptr) {  // the structure: dense, row by row
+    for (Index i = 0; i < m; ++i)
+      for (Index j = 0; j < n; ++j) {
+        rows[i * n + j] = i;
+        columns[i * n + j] = j;
+      }
+    return TRUE;
+  }
+  ScaledProblem& problem = of(data);
+  return evaluated(problem, u, n, true, [&](const ScaledPoint&) {
+    std::copy(problem.equal_jacobian().begin(), problem.equal_jacobian().end(), values);
+    std::copy(problem.inequal_jacobian().begin(), problem.inequal_jacobian().end(),
+              values + problem.equal_jacobian().size());
+  });
+}
+
+Bool no_hessian(Index, Number*, Bool, Number, Index, Number*, Bool, Index, Index*, Index*, Number*, UserDataPtr) {
+  return FALSE;  // never asked for: hessian_approximation is limited-memory
+}
+
+Bool keep_going(Index, Index, Number, Number, Number, Number, Number, Number, Number, Number, Index, UserDataPtr data) {
+  return of(data).stopped() ? FALSE : TRUE;
+}
+
+std::string status_words(ApplicationReturnStatus status) {
+  switch (status) {
+    case Solve_Succeeded: return "Solve_Succeeded";
+    case Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Diverging_Iterates: return "Diverging_Iterates";
+    case User_Requested_Stop: return "User_Requested_Stop";
+    case Feasible_Point_Found: return "Feasible_Point_Found";
+    case Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Restoration_Failed: return "Restoration_Failed";
+    case Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Invalid_Option: return "Invalid_Option";
+    case Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "IPOPT error " + std::to_string(static_cast<int>(status));
+  }
+}
+
+}  // namespace
+
+SolverEnd run_ipopt(ScaledProblem& problem, std::vector<double>& u, double tolerance) {
+  const Index n = static_cast<Index>(u.size());
+  const Index equal = static_cast<Index>(problem.equalities());
+  const Index m = equal + static_cast<Index>(problem.inequalities());
+  std::vector<Number> lower(n, 0.0), upper(n, 1.0);
+  std::vector<Number> g_lower(m, -std::numeric_limits<double>::infinity()), g_upper(m, 0.0);
+  std::fill(g_lower.begin(), g_lower.begin() + equal, 0.0);
+  IpoptProblem nlp = CreateIpoptProblem(n, lower.data(), upper.data(), m, g_lower.data(), g_upper.data(), m * n, 0, 0,
+                                        objective, constraints, objective_gradient, constraint_jacobian, no_hessian);
+  AddIpoptStrOption(nlp, const_cast<char*>("hessian_approximation"), const_cast<char*>("limited-memory"));
+  AddIpoptIntOption(nlp, const_cast<char*>("print_level"), 0);
+  AddIpoptStrOption(nlp, const_cast<char*>("sb"), const_cast<char*>("yes"));  // no banner on stdout
+  AddIpoptNumOption(nlp, const_cast<char*>("tol"), tolerance);
+  AddIpoptIntOption(nlp, const_cast<char*>("max_iter"), 100000);  // the flight budget stops it first
+  SetIntermediateCallback(nlp, keep_going);
+  Number value = 0.0;
+  std::vector<Number> g(m, 0.0);
+  const ApplicationReturnStatus status =
+      IpoptSolve(nlp, u.data(), g.data(), &value, nullptr, nullptr, nullptr, &problem);
+  FreeIpoptProblem(nlp);
+  const bool converged = status == Solve_Succeeded || status == Solved_To_Acceptable_Level;
+  return {converged && !problem.stopped(), status_words(status)};
+}
+
+}  // namespace ascent

@@ -1,0 +1,242 @@
+#include "solve/scaled_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "loader/field_table.h"
+#include "solve/trial.h"
+
+namespace ascent {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double kind_scale(units::Kind kind, const MissionSettings& mission) {
+  const EnvironmentSettings& env = mission.environment;
+  switch (kind) {
+    case units::Kind::length: return env.earth_radius_m;
+    case units::Kind::speed: return std::sqrt(env.gravitational_parameter_m3_s2 / env.earth_radius_m);
+    case units::Kind::mass: return mission.stages.front().initial_mass_kg;
+    case units::Kind::time: {
+      double total = 0.0;
+      for (const StageSettings& s : mission.stages) total += s.duration_s;
+      return total > 0.0 ? total : 1.0;
+    }
+    default: return 1.0;  // angles (rad) and pure numbers
+  }
+}
+
+double objective_kind_scale(const OptimizeObjective& o, const MissionSettings& mission) {
+  switch (o.kind) {
+    case ObjectiveKind::final_mass:
+    case ObjectiveKind::payload: return kind_scale(units::Kind::mass, mission);
+    case ObjectiveKind::final_time: return kind_scale(units::Kind::time, mission);
+    case ObjectiveKind::goal: return kind_scale(loader::goal_spec(o.goal).unit, mission);
+  }
+  return 1.0;
+}
+
+}  // namespace
+
+double constraint_violation(const OptimizeConstraint& c, double value) {
+  switch (c.form) {
+    case OptimizeConstraint::Form::equal: return std::fabs(goal_residual(c.goal, value, c.value));
+    case OptimizeConstraint::Form::bounded:
+      return std::max({0.0, c.min ? *c.min - value : 0.0, c.max ? value - *c.max : 0.0});
+    case OptimizeConstraint::Form::limit: return std::max(0.0, value - c.value);
+  }
+  return 0.0;
+}
+
+ScaledProblem::ScaledProblem(const MissionSettings& mission, const SolveObservers& observers)
+    : mission_(mission), settings_(*mission.optimize), observers_(observers), point_(mission) {
+  for (std::size_t i = 0; i < settings_.constraints.size(); ++i) {
+    const OptimizeConstraint& c = settings_.constraints[i];
+    if (c.form == OptimizeConstraint::Form::limit) {
+      scales_.push_back(c.value > 0.0 ? c.value : 1.0);
+      inequalities_.push_back({i, Constraint::Side::below_max});
+      continue;
+    }
+    scales_.push_back(kind_scale(loader::goal_spec(c.goal).unit, mission_));
+    if (c.form == OptimizeConstraint::Form::equal) {
+      equalities_.push_back({i, Constraint::Side::equal});
+    } else {
+      if (c.min) inequalities_.push_back({i, Constraint::Side::above_min});
+      if (c.max) inequalities_.push_back({i, Constraint::Side::below_max});
+    }
+  }
+  const double noise = mission.integrator.method == IntegratorMethod::dopri5 ? mission.integrator.tolerance : 1e-13;
+  step_ = std::cbrt(std::max(noise, 1e-15));
+}
+
+std::vector<double> ScaledProblem::values_at(const std::vector<double>& u) const {
+  std::vector<double> x(u.size());
+  for (std::size_t j = 0; j < u.size(); ++j) {
+    const OptimizeVariable& v = settings_.vary[j];
+    x[j] = u[j] <= 0.0 ? v.min : u[j] >= 1.0 ? v.max : v.min + u[j] * (v.max - v.min);
+  }
+  return x;
+}
+
+double ScaledProblem::seconds_per_flight() const {
+  return flights_ > 0 ? std::chrono::duration<double>(flight_time_).count() / flights_ : 0.0;
+}
+
+std::vector<double> ScaledProblem::start() {
+  std::vector<double> u(variables());
+  for (std::size_t j = 0; j < u.size(); ++j) {
+    const OptimizeVariable& v = settings_.vary[j];
+    u[j] = (v.start - v.min) / (v.max - v.min);
+  }
+  // The objective's scale: its size at the start, so that the solver's relative tolerance means
+  // what `tolerance` says; the kind's scale when the start does not fly or measures 0. The start
+  // is then scored again with it.
+  ScaledPoint first = measured(u);
+  objective_scale_ = first.measure.flew() && std::fabs(first.measure.objective) > 0.0
+                         ? std::fabs(first.measure.objective)
+                         : objective_kind_scale(settings_.objective, mission_);
+  score(first);
+  cached_ = std::move(first);
+  cached_has_derivatives_ = false;
+  return u;
+}
+
+ScaledPoint ScaledProblem::fly(const std::vector<double>& u) {
+  ScaledPoint f = measured(u);
+  score(f);
+  return f;
+}
+
+ScaledPoint ScaledProblem::measured(const std::vector<double>& u) {
+  if (flights_ >= settings_.max_evaluations) throw BudgetSpent{};
+  ++flights_;
+  ScaledPoint f;
+  f.u = u;
+  std::string problem;
+  const auto started = Clock::now();
+  std::optional<MissionSettings> m = point_.mission_at(mission_, values_at(u), problem);
+  if (!m) {
+    f.measure.failure = Termination::parameter_out_of_range;
+    f.measure.failure_reason = problem;
+  } else {
+    f.measure = measure_optimization_flight(*m);
+  }
+  flight_time_ += Clock::now() - started;
+  return f;
+}
+
+void ScaledProblem::score(ScaledPoint& f) {
+  if (!f.measure.flew()) {
+    f.objective = failed_objective_;
+    f.equal.assign(equalities_.size(), failed_constraint_);
+    f.inequal.assign(inequalities_.size(), failed_constraint_);
+    f.worst_violation = std::numeric_limits<double>::infinity();
+    return;
+  }
+  const double sign = settings_.objective.maximize ? -1.0 : 1.0;
+  f.objective = sign * f.measure.objective / objective_scale_;
+  failed_objective_ = std::max(failed_objective_, f.objective + 1.0);
+  const std::vector<double>& values = f.measure.constraint_values;
+  for (const Constraint& s : equalities_) {
+    const OptimizeConstraint& c = settings_.constraints[s.index];
+    f.equal.push_back(goal_residual(c.goal, values[s.index], c.value) / scales_[s.index]);
+  }
+  for (const Constraint& s : inequalities_) {
+    const OptimizeConstraint& c = settings_.constraints[s.index];
+    const double value = values[s.index];
+    const double excess = s.side == Constraint::Side::above_min                 ? *c.min - value
+                          : c.form == OptimizeConstraint::Form::limit ? value - c.value
+                                                                      : value - *c.max;
+    f.inequal.push_back(excess / scales_[s.index]);
+  }
+  for (std::size_t i = 0; i < settings_.constraints.size(); ++i) {
+    const OptimizeConstraint& c = settings_.constraints[i];
+    f.worst_violation = std::max(f.worst_violation, constraint_violation(c, values[i]) / c.tolerance);
+  }
+  for (double c : f.equal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (std::fabs(c) + 1.0));
+  for (double c : f.inequal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (c + 1.0));
+  if (f.feasible()) {
+    if (!best_feasible_ || f.objective < best_feasible_->objective) best_feasible_ = f;
+  } else if (!least_infeasible_ || f.worst_violation < least_infeasible_->worst_violation) {
+    least_infeasible_ = f;
+  }
+}
+
+
+// The derivatives of every scaled function at `at` (which flew), by differences in each variable.
+void ScaledProblem::finite_differences(const ScaledPoint& at) {
+  const std::size_t n = at.u.size(), ne = equalities_.size(), ni = inequalities_.size();
+  objective_gradient_.assign(n, 0.0);
+  equal_jacobian_.assign(ne * n, 0.0);
+  inequal_jacobian_.assign(ni * n, 0.0);
+  auto shifted = [&](std::size_t j, double by) {
+    std::vector<double> u = at.u;
+    u[j] += by;
+    return fly(u);
+  };
+  auto set_column = [&](std::size_t j, const ScaledPoint& a, const ScaledPoint& b, const ScaledPoint& c, double wa, double wb, double wc,
+                        double h) {
+    objective_gradient_[j] = (wa * a.objective + wb * b.objective + wc * c.objective) / h;
+    for (std::size_t i = 0; i < ne; ++i) equal_jacobian_[i * n + j] = (wa * a.equal[i] + wb * b.equal[i] + wc * c.equal[i]) / h;
+    for (std::size_t i = 0; i < ni; ++i)
+      inequal_jacobian_[i * n + j] = (wa * a.inequal[i] + wb * b.inequal[i] + wc * c.inequal[i]) / h;
+  };
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = step_;
+    if (at.u[j] - h >= 0.0 && at.u[j] + h <= 1.0) {
+      const ScaledPoint up = shifted(j, h), down = shifted(j, -h);
+      if (up.measure.flew() && down.measure.flew()) {
+        set_column(j, up, down, at, 0.5, -0.5, 0.0, h);
+      } else if (up.measure.flew()) {
+        set_column(j, up, at, at, 1.0, -1.0, 0.0, h);
+      } else if (down.measure.flew()) {
+        set_column(j, at, down, at, 1.0, -1.0, 0.0, h);
+      }
+      continue;
+    }
+    // At (or near) a bound: the one-sided difference of second order, into the range.
+    const double d = at.u[j] - h < 0.0 ? h : -h;
+    const ScaledPoint one = shifted(j, d), two = shifted(j, 2.0 * d);
+    if (one.measure.flew() && two.measure.flew()) {
+      set_column(j, one, two, at, 2.0, -0.5, -1.5, d);
+    } else if (one.measure.flew()) {
+      set_column(j, one, at, at, 1.0, -1.0, 0.0, d);
+    }
+  }
+}
+
+const ScaledPoint& ScaledProblem::at(const std::vector<double>& u, bool with_derivatives) {
+  const bool same = !cached_.u.empty() && cached_.u == u;
+  if (same && (cached_has_derivatives_ || !with_derivatives)) return cached_;
+  if (!same) {
+    cached_ = fly(u);
+    cached_has_derivatives_ = false;
+  }
+  if (!with_derivatives) return cached_;
+  ++iterations_;
+  if (cached_.measure.flew()) {
+    finite_differences(cached_);
+    have_good_derivatives_ = true;
+  } else if (!have_good_derivatives_) {
+    const std::size_t n = u.size();
+    objective_gradient_.assign(n, 0.0);
+    equal_jacobian_.assign(equalities_.size() * n, 0.0);
+    inequal_jacobian_.assign(inequalities_.size() * n, 0.0);
+  }  // else the last good derivatives stand, and the solver's line search steps back
+  cached_has_derivatives_ = true;
+  progress();
+  return cached_;
+}
+
+void ScaledProblem::progress() const {
+  if (!observers_.on_optimization_progress) return;
+  OptimizationProgress p;
+  p.iteration = iterations_;
+  p.evaluations = flights_;
+  p.objective_value = cached_.measure.flew() ? cached_.measure.objective : std::nan("");
+  p.max_violation = cached_.worst_violation;
+  observers_.on_optimization_progress(p);
+}
+
+}  // namespace ascent
