@@ -2,7 +2,30 @@
 
 #include <fmt/format.h>
 
+#include "output/optimization_units.h"
+
 namespace ascent {
+namespace {
+
+// The optimiser's sentence; without one, what the result shows: the worst constraint of the least
+// infeasible point, or the status the optimiser stopped with.
+std::string optimization_reason(const Summary& summary) {
+  if (!summary.reason.empty()) return summary.reason;
+  const OptimizationResult& result = *summary.optimization;
+  const OptimizationConstraint* worst = nullptr;
+  for (const OptimizationConstraint& c : result.constraints) {
+    if (!c.met() && (!worst || c.violation / c.tolerance > worst->violation / worst->tolerance)) worst = &c;
+  }
+  if (summary.termination == Termination::infeasible && worst) {
+    const std::string unit = *constraint_unit(worst->goal) ? std::string(" ") + constraint_unit(worst->goal) : "";
+    return fmt::format("no point meets every constraint; the least infeasible misses {}{} by {:.6g}{} (tolerance {:.6g}{})",
+                       worst->goal, worst->at.empty() ? "" : " at " + worst->at, worst->violation, unit,
+                       worst->tolerance, unit);
+  }
+  return fmt::format("{} (optimiser status {})", termination_name(summary.termination), result.status);
+}
+
+}  // namespace
 
 bool is_flight_failure(Termination termination) {
   switch (termination) {
@@ -30,6 +53,8 @@ std::string failure_description(const Summary& summary) {
     if (summary.failed_time_s) where += fmt::format(" at t = {:.6g} s", *summary.failed_time_s);
     return fmt::format("flight failed{}: {}", where, reason);
   }
+  // An optimisation's own failures (a flight of its final point that failed is a flight failure).
+  if (summary.optimization) return "optimisation failed: " + optimization_reason(summary);
   // A target's solve failed: the first target that did not converge is the one that stopped it.
   for (std::size_t i = 0; i < summary.targets.size(); ++i) {
     if (!summary.targets[i].converged) {

@@ -3,6 +3,7 @@
 #include "analysis/angle_of_attack_watch.h"
 #include "loader/load_mission.h"
 #include "output/injection_output.h"
+#include "output/optimization_report.h"
 #include "base/json_writer.h"
 #include "loader/si_units.h"
 #include "output/vehicle_report.h"
@@ -163,6 +164,11 @@ void write_summary_json(JsonWriter& out, const Summary& summary, const MissionSe
     write_target(out, summary.targets[i], i < mission.targets.size() ? &mission.targets[i] : nullptr);
   }
   out.end_array();
+  // With an optimize block, the solve's result, where a target mission has its targets.
+  if (summary.optimization) {
+    out.key("optimization");
+    write_optimization_json(out, *summary.optimization, mission);
+  }
   out.key("stages").begin_array();
   for (const StageEnd& stage : summary.stages) {
     out.begin_object();

@@ -4,6 +4,7 @@
 
 #include "output/failure_message.h"
 #include "output/injection_output.h"
+#include "output/optimization_report.h"
 #include "loader/si_units.h"
 #include "output/text_table.h"
 #include "output/vehicle_report.h"
@@ -134,6 +135,7 @@ std::string text_report(const Summary& summary, const MissionSettings& mission) 
     append_target(out, i, summary.targets[i], mission);
   }
   out += '\n';
+  if (summary.optimization) out += optimization_text(*summary.optimization, mission);
   out += vehicle_text(summary, mission);  // the capability and the derived stages, if any
   if (summary.stages.empty()) {
     out += "no burnout table: the final flight did not complete\n";

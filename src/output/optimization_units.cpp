@@ -1,0 +1,62 @@
+#include "output/optimization_units.h"
+
+#include "loader/field_table.h"
+#include "loader/number_paths.h"
+#include "loader/si_units.h"
+#include "units/quantity.h"
+
+namespace ascent {
+namespace {
+
+// A kind's SI unit is the first the units table lists; its names are literals (NUL-terminated).
+const char* si_name(units::Kind kind) {
+  const auto& names = units::info(kind).units;
+  return names.empty() ? "" : names.front().name.data();
+}
+
+const loader::GoalSpec* goal_by_key(std::string_view key) {
+  for (const loader::GoalSpec& goal : loader::goals()) {
+    if (goal.key == key) return &goal;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string objective_name(const OptimizeObjective& objective) {
+  switch (objective.kind) {
+    case ObjectiveKind::final_mass: return "final_mass";
+    case ObjectiveKind::final_time: return "final_time";
+    case ObjectiveKind::payload: return "payload";
+    case ObjectiveKind::goal: return goal_name(objective.goal);
+  }
+  return "objective";
+}
+
+std::string constraint_goal_name(const OptimizeConstraint& constraint) {
+  if (constraint.form != OptimizeConstraint::Form::limit) return goal_name(constraint.goal);
+  return constraint.limit == FlightLimit::max_dynamic_pressure ? "max_dynamic_pressure" : "max_acceleration";
+}
+
+const char* objective_unit(std::string_view objective) {
+  if (objective == "final_mass" || objective == "payload") return "kg";
+  if (objective == "final_time") return "s";
+  const loader::GoalSpec* goal = goal_by_key(objective);
+  return goal ? si_name(goal->unit) : "";
+}
+
+const char* variable_unit(const MissionSettings& mission, std::string_view path) {
+  const auto number = loader::find_number_path(mission, path);
+  return number && number->field ? si_name(number->field->unit) : "";
+}
+
+const char* constraint_unit(std::string_view goal) {
+  if (goal == "max_dynamic_pressure") return si_name(units::Kind::pressure);
+  // Acceleration is a kind of its own (m/s^2, g); its SI name is written out so that this does
+  // not depend on where the units table lists it.
+  if (goal == "max_acceleration") return "m/s^2";
+  const loader::GoalSpec* spec = goal_by_key(goal);
+  return spec ? si_name(spec->unit) : "";
+}
+
+}  // namespace ascent

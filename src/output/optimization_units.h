@@ -1,0 +1,33 @@
+// The names and SI units of an optimisation's numbers, for every output that shows them
+// (summary.json, the text report, the live progress line). Values stay SI, as a target's do; the
+// unit is the one its path or goal has in the field table, named as loader/si_units.h names a
+// target's: "s" for burn4.duration, "rad" for burn1.attitude.pitch.2, "m" for semi_major_axis.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "settings/mission_settings.h"
+
+namespace ascent {
+
+// "final_mass", "final_time", "payload", or the goal's key ("apogee_altitude").
+std::string objective_name(const OptimizeObjective& objective);
+
+// A constraint's goal key as the outputs name it: the goal's ("perigee_altitude"), or
+// "max_dynamic_pressure" / "max_acceleration" for a flight limit.
+std::string constraint_goal_name(const OptimizeConstraint& constraint);
+
+// The SI unit of an objective by its name (OptimizationResult::objective): "kg" for final_mass and
+// payload, "s" for final_time, the goal's for a goal key; "" when dimensionless or unknown.
+const char* objective_unit(std::string_view objective);
+
+// The SI unit of the number at `path` in `mission` (loader/number_paths.h); "" when
+// dimensionless or when the mission has no number there.
+const char* variable_unit(const MissionSettings& mission, std::string_view path);
+
+// The SI unit of a constraint by its goal key (OptimizationConstraint::goal): the goal's, or Pa
+// for max_dynamic_pressure and m/s^2 for max_acceleration (the limits are SI like the rest).
+const char* constraint_unit(std::string_view goal);
+
+}  // namespace ascent
