@@ -1,9 +1,6 @@
 #include "cli/progress_line.h"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdio>
 
 #include <fmt/format.h>
 
@@ -16,39 +13,22 @@ std::string clock_text(double seconds) {
   return fmt::format("{}:{:02}", s / 60, s % 60);
 }
 
-ProgressLine::ProgressLine(std::uint64_t total, std::string noun)
-    : total_(total), noun_(std::move(noun)), enabled_(isatty(STDERR_FILENO) == 1) {}
-
-ProgressLine::~ProgressLine() { clear(); }
+ProgressLine::ProgressLine(std::uint64_t total, std::string noun) : total_(total), noun_(std::move(noun)) {}
 
 void ProgressLine::update(std::uint64_t done, bool force) {
-  if (!enabled_) return;
-  const Clock::time_point now = Clock::now();
-  if (!force && drawn_ && now - last_draw_ < std::chrono::milliseconds(200)) return;
-  last_draw_ = now;
-  const double elapsed_s = std::chrono::duration<double>(now - start_).count();
+  if (!line_.enabled() || (!force && !line_.due())) return;
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
   const double rate = elapsed_s > 0.0 ? static_cast<double>(done) / elapsed_s : 0.0;
   const double left_s = rate > 0.0 ? static_cast<double>(total_ - done) / rate : NAN;
-  // \r and erase-to-end-of-line: the line is redrawn where it stands.
-  fmt::print(stderr, "\rsweep: {}/{} {} ({:.1f}%), {:.4g} {}/s, ETA {}\x1b[K", done, total_, noun_,
-             total_ > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0, rate, noun_,
-             clock_text(left_s));
-  std::fflush(stderr);
-  drawn_ = true;
-}
-
-void ProgressLine::clear() {
-  if (!enabled_ || !drawn_) return;
-  std::fputs("\r\x1b[K", stderr);
-  std::fflush(stderr);
-  drawn_ = false;
+  line_.draw(fmt::format("sweep: {}/{} {} ({:.1f}%), {:.4g} {}/s, ETA {}", done, total_, noun_,
+                         total_ > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0, rate,
+                         noun_, clock_text(left_s)));
 }
 
 void ProgressLine::finish(std::uint64_t done) {
-  if (!enabled_) return;
+  if (!line_.enabled()) return;
   update(done, true);
-  std::fputc('\n', stderr);
-  drawn_ = false;
+  line_.end_line();
 }
 
 }  // namespace ascent
