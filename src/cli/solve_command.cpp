@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "analysis/angle_of_attack_watch.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
+#include "cli/optimization_progress.h"
 #include "loader/load_mission.h"
 #include "loader/mission_yaml.h"
 #include "output/injection_output.h"
@@ -66,8 +68,11 @@ int run_solve(const SolveOptions& options) {
 
   SolveObservers observers;
   observers.on_trial = [&](const TrialEvent& trial) {
-    for (const std::string& line : format_trial_lines(trial, vary_label(mission.targets.at(trial.target_index)))) {
-      fmt::print(stderr, "{}\n", line);
+    // The target log; an optimiser's flights, if it reports any as trials, have no target to name.
+    if (trial.target_index < mission.targets.size()) {
+      for (const std::string& line : format_trial_lines(trial, vary_label(mission.targets[trial.target_index]))) {
+        fmt::print(stderr, "{}\n", line);
+      }
     }
     throw_if_interrupted();
   };
@@ -80,7 +85,16 @@ int run_solve(const SolveOptions& options) {
     fmt::print(stderr, "{}\n", capability_trial_line(++capability_trials, trial, *mission.capability));
     throw_if_interrupted();
   };
+  std::optional<OptimizationProgressLog> optimization_log;
+  if (mission.optimize) {
+    optimization_log.emplace(*mission.optimize);
+    observers.on_optimization_progress = [&](const OptimizationProgress& progress) {
+      optimization_log->report(progress);
+      throw_if_interrupted();
+    };
+  }
   const Summary summary = solve_mission(mission, observers);
+  if (optimization_log && summary.optimization) optimization_log->finish(*summary.optimization);
   // Also here, should the solver have swallowed the exception: an interrupted run publishes nothing.
   throw_if_interrupted();
 

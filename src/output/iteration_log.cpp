@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include "loader/si_units.h"
+#include "output/optimization_units.h"
+
 namespace ascent {
 namespace {
 
@@ -41,6 +44,16 @@ std::vector<std::string> format_trial_lines(const TrialEvent& trial, const std::
     lines.push_back(fmt::format("{}  XN EQ. {:.10g}, YO EQ. {:.10g}", target, trial.next_value, residual));
   }
   return lines;
+}
+
+std::string format_optimization_progress(const OptimizationProgress& progress, const OptimizeSettings& optimize) {
+  const std::string name = objective_name(optimize.objective);
+  const ReportValue objective = in_report_units(objective_unit(name), progress.objective_value);
+  std::string line = fmt::format("optimising: iteration {}, {} flights, {} {:.10g}{}{}", progress.iteration,
+                                 progress.evaluations, name, objective.value, *objective.unit ? " " : "", objective.unit);
+  // Over each constraint's tolerance, so that 1 is the edge of feasibility whatever the units.
+  if (!optimize.constraints.empty()) line += fmt::format(", max violation/tolerance {:.3g}", progress.max_violation);
+  return line;
 }
 
 std::string vary_label(const TargetSettings& target) {

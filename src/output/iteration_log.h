@@ -27,6 +27,12 @@ namespace ascent {
 // `vary` as written (for a list, "[a, b]").
 std::vector<std::string> format_trial_lines(const TrialEvent& trial, const std::string& vary_path);
 
+// One iteration of an optimisation, for the live progress (ten significant digits, the objective
+// in the report's units: km for an altitude):
+//   optimising: iteration 12, 340 flights, final_mass 7480.2 kg, max violation/tolerance 0.03
+// The violation part is left out when the mission has no constraints.
+std::string format_optimization_progress(const OptimizationProgress& progress, const OptimizeSettings& optimize);
+
 // A target's `vary` as the log shows it: the path, or "[a, b]" for a list.
 std::string vary_label(const TargetSettings& target);
 
