@@ -12,6 +12,10 @@ CaseRunner::CaseRunner(const MissionSettings& base, const SweepPlan& plan, const
   observers_.on_trial = [&stop](const TrialEvent&) {
     if (stop.load(std::memory_order_relaxed)) throw CaseAbandoned();
   };
+  // An optimise mission's case polls between the optimiser's iterations too.
+  observers_.on_optimization_progress = [&stop](const OptimizationProgress&) {
+    if (stop.load(std::memory_order_relaxed)) throw CaseAbandoned();
+  };
   // A row needs the final state only: no trajectory rows, budget or events (the same states).
   observers_.final_flight_details = false;
 }
@@ -46,9 +50,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
       outcome_.reason = failure_description(summary);
       return outcome_;
     }
-    for (const TargetResult& target : summary.targets) {
-      for (double value : target.values) outcome_.target_values.push_back(value);
-    }
+    result_values(summary, mission_, outcome_.target_values);
     outcome_.final = *summary.final;
     outcome_.ok = true;
   } catch (const CaseAbandoned&) {
@@ -62,7 +64,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
 
 void CaseRunner::append_row(std::uint64_t case_number, std::string& row) {
   solve(case_number);
-  append_sweep_row(row, case_number, values_, target_value_columns(base_), outcome_);
+  append_sweep_row(row, case_number, values_, result_value_columns(base_), outcome_);
 }
 
 }  // namespace ascent::sweep

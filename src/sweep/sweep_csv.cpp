@@ -1,5 +1,6 @@
 #include "sweep/sweep_csv.h"
 
+#include <cmath>
 #include <iterator>
 
 #include <fmt/format.h>
@@ -21,10 +22,23 @@ void append_csv_field(std::string& out, std::string_view field) {
   out.push_back('"');
 }
 
-std::size_t target_value_columns(const MissionSettings& mission) {
+std::size_t result_value_columns(const MissionSettings& mission) {
+  if (mission.optimize) return 1 + mission.optimize->vary.size();
   std::size_t columns = 0;
   for (const TargetSettings& t : mission.targets) columns += t.vary.size();
   return columns;
+}
+
+void result_values(const Summary& summary, const MissionSettings& mission, std::vector<double>& values) {
+  values.clear();
+  if (mission.optimize && summary.optimization) {
+    values.push_back(summary.optimization->objective_value);
+    for (const OptimizationVariable& v : summary.optimization->variables) values.push_back(v.value);
+  } else {
+    for (const TargetResult& target : summary.targets) values.insert(values.end(), target.values.begin(), target.values.end());
+  }
+  // The header fixes the row's width; a summary that does not fill it leaves the rest empty.
+  values.resize(result_value_columns(mission), std::nan(""));
 }
 
 std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& plan) {
@@ -34,6 +48,13 @@ std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& pl
     append_csv_field(header, column.path.text);
   }
   header += ",status,reason";
+  if (mission.optimize) {
+    header += ",objective_value";
+    for (const OptimizeVariable& v : mission.optimize->vary) {
+      header.push_back(',');
+      append_csv_field(header, "value_" + v.path);
+    }
+  }
   for (std::size_t k = 0; k < mission.targets.size(); ++k) {
     const TargetSettings& t = mission.targets[k];
     if (t.method == TargetMethod::secant) {

@@ -1,5 +1,6 @@
 // The rows of `ascent sweep`, as the contract fixes them: `case`, one column per --vary path (SI),
-// `status`, `reason`, `target1_value`, ..., then final_time_s, final_speed_km_s,
+// `status`, `reason`, `target1_value`, ... (an optimise mission: `objective_value`, then one
+// `value_PATH` per variable, SI), then final_time_s, final_speed_km_s,
 // final_flight_path_angle_rad, final_altitude_km, final_range_km, then the extras (final_mass_kg).
 // RFC 4180 quoting (a field with a comma, a quote or a line break is quoted, quotes doubled),
 // numbers shortest round-trip via fmt `{}` (C locale), non-finite numbers as empty fields, LF line
@@ -21,14 +22,21 @@ namespace ascent::sweep {
 // What one case gave: its target values and final state, or why it failed.
 struct CaseOutcome {
   bool ok = false;
-  std::string reason;                 // empty when ok
-  std::vector<double> target_values;  // one per mission target, SI, when ok
-  StateRecord final;                  // when ok
+  std::string reason;  // empty when ok
+  // When ok, SI: each target's values in order; for an optimise mission the objective's value,
+  // then each variable's (result_values()).
+  std::vector<double> target_values;
+  StateRecord final;  // when ok
 };
 
-// The target value columns: one per target, or one per path of a target that varies a list
-// (target1_value_1, target1_value_2, ...).
-std::size_t target_value_columns(const MissionSettings& mission);
+// The result's value columns: one per target, or one per path of a target that varies a list
+// (target1_value_1, target1_value_2, ...); for an optimise mission one for the objective and one
+// per variable.
+std::size_t result_value_columns(const MissionSettings& mission);
+
+// The values of those columns from a solve's summary, into `values` (cleared first): exactly
+// result_value_columns(mission) of them, NaN (an empty field) for any the summary lacks.
+void result_values(const Summary& summary, const MissionSettings& mission, std::vector<double>& values);
 
 // The header line with its newline.
 std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& plan);
