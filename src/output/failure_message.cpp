@@ -17,10 +17,11 @@ std::string optimization_reason(const Summary& summary) {
     if (!c.met() && (!worst || c.violation / c.tolerance > worst->violation / worst->tolerance)) worst = &c;
   }
   if (summary.termination == Termination::infeasible && worst) {
-    const std::string unit = *constraint_unit(worst->goal) ? std::string(" ") + constraint_unit(worst->goal) : "";
-    return fmt::format("no point meets every constraint; the least infeasible misses {}{} by {:.6g}{} (tolerance {:.6g}{})",
-                       worst->goal, worst->at.empty() ? "" : " at " + worst->at, worst->violation, unit,
-                       worst->tolerance, unit);
+    // In the text report's units, so the line reads like its constraint table.
+    const char* unit = constraint_unit(worst->goal);
+    return fmt::format("no point meets every constraint; the least infeasible misses {}{} by {} (tolerance {})",
+                       worst->goal, worst->at.empty() ? "" : " at " + worst->at, report_text(worst->violation, unit),
+                       report_text(worst->tolerance, unit));
   }
   return fmt::format("{} (optimiser status {})", termination_name(summary.termination), result.status);
 }

@@ -1,18 +1,14 @@
 #include "output/optimization_report.h"
 
 #include <cmath>
-#include <string_view>
 
 #include <fmt/format.h>
 
-#include "loader/si_units.h"
 #include "output/optimization_units.h"
 #include "output/text_table.h"
 
 namespace ascent {
 namespace {
-
-constexpr double kStandardGravity = 9.80665;  // m/s^2 per g, as `events` divides
 
 // The constraint's settings, when the mission's block lists it at the same place (the result
 // keeps the file's order); nullptr for a result that does not match the mission it is shown with.
@@ -29,14 +25,6 @@ std::string objective_at(const MissionSettings& mission) {
   return at < mission.stages.size() ? mission.stages[at].id : std::string();
 }
 
-// A value as the text report shows it: km and km/s as the burnout table (loader/si_units.h), an
-// acceleration in g as `events` gives it, anything else in its SI unit. Shortest round-trip.
-std::string shown(double si_value, const char* si_unit) {
-  ReportValue v = in_report_units(si_unit, si_value);
-  if (std::string_view(si_unit) == "m/s^2") v = {si_value / kStandardGravity, "g"};
-  return *v.unit ? fmt::format("{} {}", v.value, v.unit) : fmt::format("{}", v.value);
-}
-
 // What the mission asked: "semi_major_axis = 24361.14 km", "perigee_altitude >= 180 km",
 // "max_dynamic_pressure <= 60000 Pa", each goal followed by where it holds.
 std::string constraint_text(const OptimizationConstraint& c, const OptimizeConstraint* settings) {
@@ -44,15 +32,15 @@ std::string constraint_text(const OptimizationConstraint& c, const OptimizeConst
   const std::string where = c.at.empty() ? std::string() : " at " + c.at;
   if (!settings) return c.goal + where;
   switch (settings->form) {
-    case OptimizeConstraint::Form::equal: return fmt::format("{} = {}{}", c.goal, shown(settings->value, unit), where);
-    case OptimizeConstraint::Form::limit: return fmt::format("{} <= {}", c.goal, shown(settings->value, unit));
+    case OptimizeConstraint::Form::equal: return fmt::format("{} = {}{}", c.goal, report_text(settings->value, unit), where);
+    case OptimizeConstraint::Form::limit: return fmt::format("{} <= {}", c.goal, report_text(settings->value, unit));
     case OptimizeConstraint::Form::bounded: break;
   }
   if (settings->min && settings->max) {
-    return fmt::format("{} <= {} <= {}{}", shown(*settings->min, unit), c.goal, shown(*settings->max, unit), where);
+    return fmt::format("{} <= {} <= {}{}", report_text(*settings->min, unit), c.goal, report_text(*settings->max, unit), where);
   }
-  if (settings->min) return fmt::format("{} >= {}{}", c.goal, shown(*settings->min, unit), where);
-  if (settings->max) return fmt::format("{} <= {}{}", c.goal, shown(*settings->max, unit), where);
+  if (settings->min) return fmt::format("{} >= {}{}", c.goal, report_text(*settings->min, unit), where);
+  if (settings->max) return fmt::format("{} <= {}{}", c.goal, report_text(*settings->max, unit), where);
   return c.goal + where;
 }
 
@@ -145,8 +133,8 @@ std::string optimization_text(const OptimizationResult& result, const MissionSet
     for (std::size_t i = 0; i < result.constraints.size(); ++i) {
       const OptimizationConstraint& c = result.constraints[i];
       const char* unit = constraint_unit(c.goal);
-      constraints.add_row({constraint_text(c, settings_of(mission, result, i)), shown(c.value, unit),
-                           shown(c.violation, unit), shown(c.tolerance, unit), c.met() ? "yes" : "no"});
+      constraints.add_row({constraint_text(c, settings_of(mission, result, i)), report_text(c.value, unit),
+                           report_text(c.violation, unit), report_text(c.tolerance, unit), c.met() ? "yes" : "no"});
     }
     out += constraints.render("  ");
   }

@@ -1,5 +1,7 @@
 #include "output/optimization_units.h"
 
+#include <fmt/format.h>
+
 #include "loader/field_table.h"
 #include "loader/number_paths.h"
 #include "loader/si_units.h"
@@ -7,6 +9,8 @@
 
 namespace ascent {
 namespace {
+
+constexpr double kStandardGravity = 9.80665;  // m/s^2 per g, as `events` divides
 
 // A kind's SI unit is the first the units table lists; its names are literals (NUL-terminated).
 const char* si_name(units::Kind kind) {
@@ -57,6 +61,12 @@ const char* constraint_unit(std::string_view goal) {
   if (goal == "max_acceleration") return "m/s^2";
   const loader::GoalSpec* spec = goal_by_key(goal);
   return spec ? si_name(spec->unit) : "";
+}
+
+std::string report_text(double si_value, const char* si_unit) {
+  ReportValue v = in_report_units(si_unit, si_value);
+  if (std::string_view(si_unit) == "m/s^2") v = {si_value / kStandardGravity, "g"};
+  return *v.unit ? fmt::format("{} {}", v.value, v.unit) : fmt::format("{}", v.value);
 }
 
 }  // namespace ascent

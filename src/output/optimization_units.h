@@ -30,4 +30,9 @@ const char* variable_unit(const MissionSettings& mission, std::string_view path)
 // for max_dynamic_pressure and m/s^2 for max_acceleration (the limits are SI like the rest).
 const char* constraint_unit(std::string_view goal);
 
+// An SI value as the text outputs show it, unit included: km and km/s as the burnout table
+// (loader/si_units.h), an acceleration in g as `events` has it, anything else in its SI unit;
+// shortest round-trip. "6700.25 km", "4 g", "130 s", "0.5" for a dimensionless value.
+std::string report_text(double si_value, const char* si_unit);
+
 }  // namespace ascent

@@ -194,11 +194,24 @@ TEST(OptimizationText, AnInfeasibleResultIsTheLeastInfeasiblePoint) {
       << section;
 }
 
+TEST(OptimizationText, ABoundOnBothSidesAndAResultWithoutItsSettings) {
+  MissionSettings mission = optimise_mission();
+  mission.optimize->constraints[1].max = 200000.0;
+  EXPECT_NE(text_report(optimal_summary(), mission).find("  180 km <= perigee_altitude <= 200 km at coast1  "),
+            std::string::npos);
+  // Shown against a mission whose block does not list these constraints: each is its goal and
+  // stage, the numbers still in their units.
+  mission.optimize->constraints.pop_back();
+  const std::string report = text_report(optimal_summary(), mission);
+  EXPECT_NE(report.find("  semi_major_axis at coast1   6700.25 km"), std::string::npos) << report;
+  EXPECT_NE(report.find("  max_acceleration                   4 g"), std::string::npos) << report;
+}
+
 TEST(OptimizationFailure, InfeasibleNamesTheWorstConstraintAndExitsOne) {
   Summary summary = infeasible_summary();
   EXPECT_EQ(failure_message(summary),
             "unit-optimise: optimisation failed: no point meets every constraint; the least infeasible misses "
-            "perigee_altitude at coast1 by 2000 m (tolerance 1 m)");
+            "perigee_altitude at coast1 by 2 km (tolerance 0.001 km)");
   EXPECT_EQ(outcome_of(summary).exit_status, exit_failed);
   // The optimiser's own sentence, when it gives one, is the reason.
   summary.reason = "SLSQP: positive directional derivative in the line search";
