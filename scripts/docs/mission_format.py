@@ -50,6 +50,7 @@ KINDS = [
     ("pressure", "Pa", ["Pa", "kPa"]),
     ("density", "kg/m^3", ["kg/m^3"]),
     ("gravitational parameter", "m^3/s^2", ["m^3/s^2", "km^3/s^2"]),
+    ("acceleration", "m/s^2", ["m/s^2", "g"]),
 ]
 ALL_UNITS = {unit for _, _, units in KINDS for unit in units}
 

@@ -65,6 +65,9 @@ std::string BlockReader::path_of(std::string_view key) const {
 
 double of_kind(const Checked& value, units::Kind kind, const std::string& like) {
   if (value.written_kind && *value.written_kind != kind) {
+    // A unit name two kinds share ("6 g") was read as the first kind's: read it as this kind's.
+    const units::QuantityText q = units::read_quantity(value.quantity_text, kind);
+    if (q.problem == units::QuantityText::Problem::none && q.kind == kind) return q.si;
     const auto& noun = units::info(kind).noun;
     fail_semantic(value, value.written + " (" + std::string(units::info(*value.written_kind).noun) + ")",
                   std::string(noun) + " like " + like + units::expected_text(kind).substr(noun.size()));

@@ -21,6 +21,7 @@ struct Checked {
   double number = 0.0;                      // number: SI
   std::optional<units::Kind> written_kind;  // number: the kind of the unit written; none for a bare number
   std::string written_unit;                 // number: the unit's name as written ("deg"); empty for a bare number
+  std::string quantity_text;                // number: the string "<number> <unit>" as written; empty for a bare number
   std::int64_t integer = 0;
   std::string text;                                      // text and choice
   bool boolean = false;                                  // boolean
@@ -28,6 +29,7 @@ struct Checked {
   std::vector<Checked> items;                            // list
   std::string path;     // burn1.tilt.start, targets.1.guesses.2; empty for the mission itself
   Place place;          // where it was written (a block: where its mapping starts)
+  Place key_place;      // a block's member: where its key was written (an override: the --set)
   std::string written;  // how `found` shows it: "\"135 s\"", "-0.001"
 
   const Checked* member(std::string_view key) const {

@@ -15,6 +15,7 @@ constexpr double kPound = 0.45359237;
 constexpr double kFoot = 0.3048;
 constexpr double kPoundForce = 4.4482216152605;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kStandardGravity = 9.80665;  // g0, m/s^2 (CGPM 1901), as `events` reports accelerations
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -40,6 +41,7 @@ const std::vector<KindInfo>& all_kinds() {
       {Kind::pressure, "a pressure", {{"Pa"}, {"kPa", 3}}},
       {Kind::density, "a density", {{"kg/m^3"}}},
       {Kind::gravitational_parameter, "a gravitational parameter", {{"m^3/s^2"}, {"km^3/s^2", 9}}},
+      {Kind::acceleration, "an acceleration", {{"m/s^2"}, {"g", 0, kStandardGravity}}},
   };
   return kinds;
 }
@@ -51,22 +53,34 @@ const KindInfo& info(Kind kind) {
   return kinds[index];
 }
 
-const Unit* find_unit(std::string_view name) {
+namespace {
+// The kind that has a unit called `name`: `preferred` if it has one, else the first such kind.
+const KindInfo* kind_with_unit(std::string_view name, std::optional<Kind> preferred) {
+  const KindInfo* first = nullptr;
   for (const auto& kind : all_kinds()) {
     for (const auto& unit : kind.units) {
-      if (unit.name == name) return &unit;
+      if (unit.name != name) continue;
+      if (preferred && kind.kind == *preferred) return &kind;
+      if (first == nullptr) first = &kind;
     }
+  }
+  return first;
+}
+}  // namespace
+
+const Unit* find_unit(std::string_view name, std::optional<Kind> preferred) {
+  const KindInfo* kind = kind_with_unit(name, preferred);
+  if (kind == nullptr) return nullptr;
+  for (const auto& unit : kind->units) {
+    if (unit.name == name) return &unit;
   }
   return nullptr;
 }
 
-std::optional<Kind> kind_of_unit(std::string_view name) {
-  for (const auto& kind : all_kinds()) {
-    for (const auto& unit : kind.units) {
-      if (unit.name == name) return kind.kind;
-    }
-  }
-  return std::nullopt;
+std::optional<Kind> kind_of_unit(std::string_view name, std::optional<Kind> preferred) {
+  const KindInfo* kind = kind_with_unit(name, preferred);
+  if (kind == nullptr) return std::nullopt;
+  return kind->kind;
 }
 
 std::string unit_list(Kind kind) {
@@ -136,7 +150,7 @@ std::optional<double> parse_decimal(std::string_view text, int decimal_exponent)
   return value;
 }
 
-QuantityText read_quantity(std::string_view text) {
+QuantityText read_quantity(std::string_view text, std::optional<Kind> preferred) {
   QuantityText out;
   const std::size_t n = decimal_length(text);
   if (n == 0) return out;
@@ -147,13 +161,13 @@ QuantityText read_quantity(std::string_view text) {
     return out;
   }
   out.unit_text = unit_text;
-  const Unit* unit = find_unit(unit_text);
+  const Unit* unit = find_unit(unit_text, preferred);
   if (unit == nullptr) {
     out.problem = QuantityText::Problem::unknown_unit;
     return out;
   }
   out.unit = unit;
-  out.kind = *kind_of_unit(unit_text);
+  out.kind = *kind_of_unit(unit_text, preferred);
   const auto number = parse_decimal(text.substr(0, n), unit->decimal_exponent);
   if (!number || !std::isfinite(*number * unit->factor)) {
     out.problem = QuantityText::Problem::out_of_range;
@@ -166,8 +180,11 @@ QuantityText read_quantity(std::string_view text) {
 
 std::string quantity_pattern(const std::vector<Kind>& kinds) {
   std::string alternatives;
+  std::vector<std::string_view> named;  // `g` once, though two kinds have it
   for (Kind kind : kinds) {
     for (const auto& unit : info(kind).units) {
+      if (std::find(named.begin(), named.end(), unit.name) != named.end()) continue;
+      named.push_back(unit.name);
       if (!alternatives.empty()) alternatives += '|';
       for (char c : unit.name) {
         if (c == '^') alternatives += '\\';  // the only regex metacharacter in a unit name

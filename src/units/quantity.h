@@ -26,6 +26,7 @@ enum class Kind {
   pressure,
   density,
   gravitational_parameter,
+  acceleration,  // the optimiser's max_acceleration: m/s^2, and g (standard gravity)
 };
 
 // value in SI = number x 10^decimal_exponent x factor. The power of ten is applied to the decimal
@@ -47,10 +48,12 @@ struct KindInfo {
 const std::vector<KindInfo>& all_kinds();
 const KindInfo& info(Kind kind);
 
-// The unit called `name` (names are unique across kinds), or nullptr.
-const Unit* find_unit(std::string_view name);
-// The kind `name` belongs to, if it is a unit at all.
-std::optional<Kind> kind_of_unit(std::string_view name);
+// The unit called `name`, or nullptr. Names are unique across kinds but one: `g` is a gram and
+// standard gravity (9.80665 m/s^2), both as the contract writes them; where the kind expected is
+// known, `preferred` picks its unit of that name, else the first kind's (the gram) is found.
+const Unit* find_unit(std::string_view name, std::optional<Kind> preferred = std::nullopt);
+// The kind `name` belongs to, if it is a unit at all (`preferred` as for find_unit).
+std::optional<Kind> kind_of_unit(std::string_view name, std::optional<Kind> preferred = std::nullopt);
 
 // "rad/s, deg/s": the unit names of a kind, for messages.
 std::string unit_list(Kind kind);
@@ -83,7 +86,8 @@ struct QuantityText {
   std::string_view unit_text;
 };
 
-QuantityText read_quantity(std::string_view text);
+// `preferred`: the kind the value is expected to have, which decides what a shared unit name means.
+QuantityText read_quantity(std::string_view text, std::optional<Kind> preferred = std::nullopt);
 
 // The regular expression (ECMA 262, anchored) a JSON Schema uses for "<number> <unit>" strings of
 // these kinds; the same grammar read_quantity accepts.

@@ -132,7 +132,8 @@ TEST(Quantity, KindsOfUnits) {
   EXPECT_EQ(kind_of_unit("t"), Kind::mass);
   EXPECT_EQ(kind_of_unit("nmi"), Kind::length);
   EXPECT_FALSE(kind_of_unit("sec").has_value());
-  // Unit names are unique across kinds, so a unit alone says which kind was meant.
+  // Unit names are unique across kinds but `g` (the gram, and standard gravity as the contract
+  // writes accelerations), so a unit alone says which kind was meant, or the field's kind does.
   std::set<std::string_view> names;
   std::size_t count = 0;
   for (const auto& k : all_kinds()) {
@@ -142,7 +143,28 @@ TEST(Quantity, KindsOfUnits) {
       ++count;
     }
   }
-  EXPECT_EQ(names.size(), count);
+  EXPECT_EQ(names.size() + 1, count);
+  EXPECT_EQ(kind_of_unit("g"), Kind::mass);
+  EXPECT_EQ(kind_of_unit("g", Kind::acceleration), Kind::acceleration);
+  EXPECT_EQ(kind_of_unit("g", Kind::time), Kind::mass);  // a kind without a `g`: the first kind's
+}
+
+TEST(Quantity, AccelerationIsInStandardGravities) {
+  // Reference: g0 = 9.80665 m/s^2 by definition (CGPM 1901); the contract's `max_acceleration: 6 g`.
+  const QuantityText six_g = read_quantity("6 g", Kind::acceleration);
+  ASSERT_EQ(six_g.problem, QuantityText::Problem::none);
+  EXPECT_EQ(six_g.kind, Kind::acceleration);
+  EXPECT_EQ(six_g.si, 6 * 9.80665);
+  EXPECT_EQ(read_quantity("12.5 m/s^2").si, 12.5);
+  EXPECT_EQ(read_quantity("12.5 m/s^2").kind, Kind::acceleration);
+  const QuantityText grams = read_quantity("6 g");
+  EXPECT_EQ(grams.kind, Kind::mass);
+  EXPECT_EQ(grams.si, 6e-3);
+  EXPECT_EQ(expected_text(Kind::acceleration),
+            "an acceleration: a number in m/s^2 or \"<number> <unit>\" with unit m/s^2, g");
+  // The schema's pattern names each unit once, though two kinds have `g`.
+  EXPECT_NE(quantity_pattern({Kind::mass, Kind::acceleration}).find("(kg|g|t|lb|m/s\\^2)$"), std::string::npos)
+      << quantity_pattern({Kind::mass, Kind::acceleration});
 }
 
 TEST(Quantity, ExpectedTextListsTheUnits) {
