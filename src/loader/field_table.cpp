@@ -2,6 +2,7 @@
 // contract says "the defaults are the report's"; limits are the contract's.
 #include "loader/field_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -819,6 +820,149 @@ const BlockSpec& expect_block() {
   return spec;
 }
 
+// ---- optimize: the objective, the bounded variables and the constraints ----
+
+// A.B.C...: the shape of a number path (number_paths.h); which paths a mission has, binding knows.
+bool is_number_path(std::string_view s) {
+  const auto dot = s.find('.');
+  if (dot == std::string_view::npos || !is_stage_id(s.substr(0, dot))) return false;
+  std::size_t part = 0;
+  for (std::size_t i = dot + 1; i <= s.size(); ++i) {
+    if (i == s.size() || s[i] == '.') {
+      if (part == 0) return false;
+      part = 0;
+    } else if (lower_or_digit(s[i]) || s[i] == '_') {
+      ++part;
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+constexpr std::string_view kNumberPathPattern = "^[a-z][a-z0-9_]*(\\.[a-z0-9_]+)+$";
+
+const BlockSpec& optimize_variable_block() {
+  static const BlockSpec spec = [] {
+    FieldSpec path = text("path", "a path to a number of the mission",
+                          "The number varied: any number path (burn1.duration, burn1.tilt.amplitude, "
+                          "burn1.attitude.pitch.2, vehicle.payload, launch_site.azimuth, ...), but an integer, a "
+                          "value the vehicle form derives, or a check (ignition_mass).");
+    path.pattern = std::string(kNumberPathPattern);
+    path.pattern_words = "SECTION.FIELD..., a path as --set and --vary take it";
+    path.matches = is_number_path;
+    return BlockSpec{
+        "optimize_variable", "a decision variable", "decision variables",
+        "A number the optimiser adjusts, from start, within [min, max]; each of the kind of its path's number.",
+        {
+            std::move(path).required(),
+            quantity_of("start", KindFrom::path_value, "Where the search starts, from min to max.").required(),
+            quantity_of("min", KindFrom::path_value, "The smallest value allowed, below max and within the "
+                                                     "number's own range.")
+                .required(),
+            quantity_of("max", KindFrom::path_value, "The largest value allowed, above min and within the "
+                                                     "number's own range.")
+                .required(),
+        },
+        {}, {}, {}};
+  }();
+  return spec;
+}
+
+BlockSpec goal_bounds(std::string_view name, std::string_view noun, Kind kind) {
+  return BlockSpec{name, noun, "goal bounds",
+                   "Bounded: min <= the goal <= max; either may be left out, not both.",
+                   {
+                       quantity("min", kind, "The smallest value the goal may take."),
+                       quantity("max", kind, "The largest value the goal may take, at least min."),
+                   },
+                   {}, {"min", "max"}, {}};
+}
+
+// One bounds block per kind of goal, so the schema checks the units of min and max.
+const BlockSpec& goal_bounds_block(Kind kind) {
+  static const BlockSpec angle = goal_bounds("angle_bounds", "bounds on an angle", Kind::angle);
+  static const BlockSpec length = goal_bounds("length_bounds", "bounds on a length", Kind::length);
+  static const BlockSpec speed = goal_bounds("speed_bounds", "bounds on a speed", Kind::speed);
+  static const BlockSpec mass = goal_bounds("mass_bounds", "bounds on a mass", Kind::mass);
+  static const BlockSpec number = goal_bounds("number_bounds", "bounds on a number", Kind::dimensionless);
+  switch (kind) {
+    case Kind::angle: return angle;
+    case Kind::length: return length;
+    case Kind::speed: return speed;
+    case Kind::mass: return mass;
+    case Kind::dimensionless: return number;
+    default: throw std::logic_error("field table: no bounds block for this kind of goal");
+  }
+}
+
+const BlockSpec& optimize_constraint_block() {
+  static const BlockSpec spec = [] {
+    std::vector<FieldSpec> fields = {
+        stage_reference("at", "A goal's constraint holds at the END of this stage (not with a flight limit).")
+            .defaults_by("the last stage"),
+    };
+    std::vector<std::string_view> keys;
+    for (const auto& g : goals()) {
+      keys.push_back(g.key);
+      fields.push_back(either(g.key,
+                              {quantity(g.key, g.unit, "Equal: the goal at the end of `at` is this value."),
+                               block(g.key, goal_bounds_block(g.unit), "Bounded: {min, max}, either left out.")},
+                              "A goal at the end of `at`: a value (equal) or {min, max} (bounded)."));
+    }
+    for (const auto& l : flight_limits()) {
+      keys.push_back(l.key);
+      fields.push_back(quantity(l.key, l.unit, l.description));
+    }
+    fields.push_back(quantity_of("tolerance", KindFrom::goal,
+                                 "How far outside the constraint the result may lie, of the goal's (or the limit's) "
+                                 "kind, greater than 0.")
+                         .defaults_by("the goal's default goal_tolerance, or 1e-6 of a limit"));
+    return BlockSpec{"optimize_constraint", "a constraint", "constraints",
+                     "One goal at the end of `at`, equal or bounded, or one flight limit.", std::move(fields),
+                     std::move(keys), {}, {}, {},
+                     "(a bounded goal is written GOAL: {min: ..., max: ...}, an equal one GOAL: value)"};
+  }();
+  return spec;
+}
+
+const BlockSpec& optimize_block() {
+  static const BlockSpec spec = [] {
+    FieldSpec maximize = choice("maximize", objective_choices(),
+                                "The objective, maximised: final_mass, final_time, payload (the vehicle form, with "
+                                "vehicle.payload among the variables) or a goal key, at the end of `at`.");
+    FieldSpec minimize = choice("minimize", objective_choices(),
+                                "The objective, minimised: final_mass, final_time or a goal key, at the end of `at`.");
+    minimize.choices.erase(std::find(minimize.choices.begin(), minimize.choices.end(), "payload"));
+    for (const auto& g : goals()) {
+      maximize.choices.push_back(g.key);
+      minimize.choices.push_back(g.key);
+    }
+    return BlockSpec{
+        "optimize", "the optimisation", "optimisations",
+        "Optimal ascent: the largest (or smallest) objective over bounded values of the mission, the constraints "
+        "met. Not with targets or capability.",
+        {
+            std::move(maximize),
+            std::move(minimize),
+            stage_reference("at", "With a goal as the objective: the goal at the END of this stage.")
+                .defaults_by("the last stage"),
+            block_list("vary", optimize_variable_block(), 1, "The decision variables, each path once.").required(),
+            block_list("constraints", optimize_constraint_block(), 0, "What the result must meet.")
+                .defaults_by("none"),
+            choice("method", optimize_method_choices(), "slsqp: NLopt's SLSQP; ipopt: IPOPT.")
+                .defaults_to_text("slsqp"),
+            quantity("tolerance", Kind::dimensionless,
+                     "Relative on the objective: converged when a step changes it by less; greater than 0, at most "
+                     "1e-2.")
+                .defaults_to(1e-9),
+            integer("max_evaluations", 1, 10000000, "At most this many flights, the finite differences' included.")
+                .defaults_to_integer(20000),
+        },
+        {"maximize", "minimize"}, {}, {}};
+  }();
+  return spec;
+}
+
 const BlockSpec& azimuth_range_block() {
   static const BlockSpec spec{
       "azimuth_range", "an azimuth range", "azimuth ranges",
@@ -922,9 +1066,14 @@ const BlockSpec& mission_block() {
                 .binds<&MissionSettings::launch_site>(),
             block("capability", capability_block(), "Solve for the largest payload that still reaches a goal.")
                 .defaults_by("none"),
+            block("optimize", optimize_block(), "Optimal ascent: the best objective over bounded values, the "
+                                                "constraints met (instead of targets).")
+                .defaults_by("none"),
             block("expect", expect_block(), "What `ascent check` compares.").defaults_by("nothing is checked"),
         },
-        {}, {}, {}};
+        {}, {}, {},
+        // The optimiser varies what a target or the capability search would solve for.
+        {{"targets", "optimize"}, {"capability", "optimize"}}};
   }();
   return spec;
 }
@@ -932,7 +1081,8 @@ const BlockSpec& mission_block() {
 const std::vector<std::string_view>& section_names() {
   static const std::vector<std::string_view> names = {"name",    "description", "flight",      "environment",
                                                       "integrator", "stages",    "targets",     "expect",
-                                                      "launch",  "launch_site", "vehicle",     "capability"};
+                                                      "launch",  "launch_site", "vehicle",     "capability",
+                                                      "optimize"};
   return names;
 }
 
@@ -966,6 +1116,19 @@ const std::vector<Choice<bool>>& status_choices() {
 const std::vector<Choice<FlightModel>>& flight_model_choices() {
   static const std::vector<Choice<FlightModel>> choices = {{"planar", FlightModel::planar},
                                                            {"rotating_earth", FlightModel::rotating_earth}};
+  return choices;
+}
+
+const std::vector<Choice<ObjectiveKind>>& objective_choices() {
+  static const std::vector<Choice<ObjectiveKind>> choices = {{"final_mass", ObjectiveKind::final_mass},
+                                                             {"final_time", ObjectiveKind::final_time},
+                                                             {"payload", ObjectiveKind::payload}};
+  return choices;
+}
+
+const std::vector<Choice<OptimizeMethod>>& optimize_method_choices() {
+  static const std::vector<Choice<OptimizeMethod>> choices = {{"slsqp", OptimizeMethod::slsqp},
+                                                              {"ipopt", OptimizeMethod::ipopt}};
   return choices;
 }
 
@@ -1109,6 +1272,23 @@ const CapabilityConditionSpec& capability_condition_spec(CapabilityCondition con
   throw std::logic_error("field table: a capability condition without a key");
 }
 
+const std::vector<FlightLimitSpec>& flight_limits() {
+  static const std::vector<FlightLimitSpec> specs = {
+      {"max_dynamic_pressure", FlightLimit::max_dynamic_pressure, Kind::pressure,
+       "A flight limit: the largest dynamic pressure over the whole flight, as events.max_dynamic_pressure."},
+      {"max_acceleration", FlightLimit::max_acceleration, Kind::acceleration,
+       "A flight limit: the largest sensed acceleration over the whole flight, as events.max_acceleration."},
+  };
+  return specs;
+}
+
+const FlightLimitSpec& flight_limit_spec(FlightLimit limit) {
+  for (const auto& l : flight_limits()) {
+    if (l.limit == limit) return l;
+  }
+  throw std::logic_error("field table: a flight limit without a key");
+}
+
 const std::vector<StateKeySpec>& state_keys() {
   static const std::vector<StateKeySpec> keys = {
       {"time", Kind::time, &ExpectedState::time},
@@ -1234,6 +1414,8 @@ std::string expected_text(const FieldSpec& field) {
     switch (field.kind_from) {
       case KindFrom::varied_value: return std::string("a value of the varied value's kind: a number in SI or \"<number> <unit>\"");
       case KindFrom::goal: return std::string("a value of the goal's kind: a number in SI or \"<number> <unit>\"");
+      case KindFrom::path_value:
+        return std::string("a value of the kind of the path's number: a number in SI or \"<number> <unit>\"");
       case KindFrom::fixed: break;
     }
     return units::expected_text(field.unit);

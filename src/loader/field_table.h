@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "loader/settings_access.h"
@@ -39,8 +40,9 @@ enum class FieldType {
 
 // Where a quantity's kind comes from. Most fields fix it; a target's guesses and tolerance (and
 // the values expected of it) take the kind of the stage value it varies, its goal_tolerance that
-// of its goal. The shape accepts any unit for those; binding checks the kind.
-enum class KindFrom { fixed, varied_value, goal };
+// of its goal (or an optimize constraint's limit); an optimize variable's start and bounds that
+// of the number its path names. The shape accepts any unit for those; binding checks the kind.
+enum class KindFrom { fixed, varied_value, goal, path_value };
 
 // The range a number must lie in, wherever it comes from (the file, --set, a target's trial, a
 // sweep case, an optimiser): checked by loader/range_check.h, the one place that knows.
@@ -152,6 +154,11 @@ struct BlockSpec {
   std::vector<std::string_view> exactly_one_of;   // keys of which exactly one must be present
   std::vector<std::string_view> at_least_one_of;  // keys of which at least one must be present
   std::string_view named_by;  // in a list: the key whose value names the item in paths ("id")
+  // Pairs of keys that may not both be present (targets and optimize): the walker refuses the
+  // pair at the one written later, the schema with "not required".
+  std::vector<std::pair<std::string_view, std::string_view>> never_together = {};
+  // Appended to the message of an unknown key, where a slip has a likelier cause than a typo.
+  std::string_view unknown_key_hint = {};
 
   const FieldSpec* field(std::string_view key) const;
   bool has_required_field() const;
@@ -194,6 +201,9 @@ const std::vector<Choice<AerodynamicsModel>>& aerodynamics_choices();
 const std::vector<Choice<IntegratorMethod>>& integrator_choices();
 const std::vector<Choice<bool>>& status_choices();  // expect.status: true when a failure is expected
 const std::vector<Choice<FlightModel>>& flight_model_choices();
+// optimize's objectives other than a goal (the goal keys of goals() are the others), and methods.
+const std::vector<Choice<ObjectiveKind>>& objective_choices();
+const std::vector<Choice<OptimizeMethod>>& optimize_method_choices();
 
 // A choice's value by its name (the walker lets only the table's names through), and back.
 template <class Value>
@@ -239,6 +249,16 @@ struct CapabilityConditionSpec {
   std::string_view description;
 };
 const std::vector<CapabilityConditionSpec>& capability_conditions();
+
+// optimize's flight limits: a maximum over the whole flight, as `events` reports it.
+struct FlightLimitSpec {
+  std::string_view key;
+  FlightLimit limit;
+  units::Kind unit;
+  std::string_view description;
+};
+const std::vector<FlightLimitSpec>& flight_limits();
+const FlightLimitSpec& flight_limit_spec(FlightLimit limit);
 const CapabilityConditionSpec& capability_condition_spec(CapabilityCondition condition);
 
 // The keys of a state that `expect.final` and `expect.stages.<id>` may check.

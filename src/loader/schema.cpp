@@ -187,6 +187,14 @@ void write_block(JsonWriter& w, const BlockSpec& block) {
   w.key("additionalProperties").value(false);
   write_required_alternatives(w, "oneOf", block.exactly_one_of);
   write_required_alternatives(w, "anyOf", block.at_least_one_of);
+  if (!block.never_together.empty()) {
+    w.key("allOf").begin_array();
+    for (const auto& [a, b] : block.never_together) {
+      w.begin_object().key("not").begin_object().key("required").begin_array().value(a).value(b).end_array();
+      w.end_object().end_object();
+    }
+    w.end_array();
+  }
 }
 
 }  // namespace

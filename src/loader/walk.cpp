@@ -97,6 +97,7 @@ class Walker {
         continue;
       }
       out.members.emplace_back(std::string(field.key), walk_value(*value, field, field_path, key_place));
+      out.members.back().second.key_place = key_place;
     }
     check_constraints(spec, out);
     return out;
@@ -186,6 +187,7 @@ class Walker {
     for (const auto& f : spec.fields) keys.emplace_back(f.key);
     std::string expected = "one of " + spec.key_list();
     if (const auto guess = nearest(e.key, keys)) expected += " (did you mean " + *guess + "?)";
+    if (!spec.unknown_key_hint.empty()) expected += " " + std::string(spec.unknown_key_hint);
     // The key goes into `found`, quoted: it is the user's text, not a path of the mission.
     fail(kShape, e.key_place, path, "an unknown key " + quote_for_message(e.key), expected);
   }
@@ -230,6 +232,17 @@ class Walker {
       const auto key = [&](const Checked* c) { return c->path.substr(c->path.rfind('.') + 1); };
       fail(kShape, present[1]->place, present[1]->path, "both " + key(present[0]) + " and " + key(present[1]),
            "exactly one of " + listed(spec.exactly_one_of, " or "));
+    }
+    for (const auto& [a, b] : spec.never_together) {
+      const Checked* first = out.member(a);
+      const Checked* second = out.member(b);
+      if (first == nullptr || second == nullptr) continue;
+      // At the key written later, which is the one a reader adds to a mission that had the other.
+      const auto at = [](const Checked* c) { return std::make_pair(c->key_place.line, c->key_place.column); };
+      if (at(second) < at(first)) std::swap(first, second);
+      const auto key = [&](const Checked* c) { return c->path.substr(c->path.rfind('.') + 1); };
+      fail(kShape, second->key_place, second->path, "both " + key(first) + " and " + key(second),
+           fmt::format("{} or {}, not both: each solves for the mission's values its own way", a, b));
     }
     bool any = spec.at_least_one_of.empty();
     for (auto key : spec.at_least_one_of) any = any || out.member(key) != nullptr;
@@ -353,7 +366,10 @@ class Walker {
       return out;
     }
     if (s.type != Scalar::Type::string) fail(kShape, here, path, describe(s), expected);
-    const auto q = units::read_quantity(s.text);
+    // A unit name two kinds share (g) means the fixed kind's unit; a kind that follows another
+    // field is decided when binding, which reads `quantity_text` again (block_reader.h of_kind).
+    const auto preferred = field.kind_from == KindFrom::fixed ? std::optional<units::Kind>(field.unit) : std::nullopt;
+    const auto q = units::read_quantity(s.text, preferred);
     using Problem = units::QuantityText::Problem;
     switch (q.problem) {
       case Problem::none:
@@ -364,6 +380,7 @@ class Walker {
         out.number = q.si;
         out.written_kind = q.kind;
         out.written_unit = std::string(q.unit->name);
+        out.quantity_text = s.text;
         return out;
       case Problem::no_unit:
         fail(kShape, here, path, describe(s, "a quoted string: a number needs no quotes, a quantity needs a unit"),
