@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "loader/block_reader.h"
+#include "loader/optimize_binding.h"
 #include "loader/target_binding.h"
 #include "loader/model_binding.h"
 #include "loader/vehicle_binding.h"
@@ -41,6 +42,7 @@ class Binder {
     }
     if (root_.member("launch_site")) m.launch_site = launch_site(root_.block("launch_site"));
     m.capability = bind_capability(root_, m);
+    m.optimize = bind_optimize(root_, m, stage_lookup());
     if (const Checked* expect = root_.member("expect")) m.expect = this->expect(*expect, m);
     if (m.vehicle) derive_vehicle_stages(m, root_);  // the stages of motion's values, from the vehicle
     return m;

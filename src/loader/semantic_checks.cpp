@@ -32,6 +32,7 @@ class Checker {
     lift_off();
     pitch_over_before_tilt();
     for (std::size_t j = 0; j < m_.targets.size(); ++j) target(j);
+    if (m_.optimize) optimize();
     if (m_.launch_site) launch_site();
     if (!planar()) rotating_earth_site();
     if (m_.expect) expect();
@@ -265,7 +266,9 @@ class Checker {
     for (std::size_t k = 0; k < t.vary.size(); ++k) {
       require_positive_item(r, "tolerance", k, t.vary[k].tolerance, varied_kind(t.vary[k].parameter.field));
     }
-    for (const TargetGoal& g : t.goals) goal_measurable(r, j, g);
+    for (const TargetGoal& g : t.goals) {
+      goal_measurable(*r.member(goal_spec(g.kind).key), g.kind, t.at_stage_index, fmt::format("targets.{}", j + 1));
+    }
     const Checked* goal_tolerance = r.member("goal_tolerance");
     for (const TargetGoal& g : t.goals) {
       const GoalSpec& spec = goal_spec(g.kind);
@@ -280,29 +283,47 @@ class Checker {
     }
   }
 
+  // An optimisation's goals, as the objective and in constraints, are measured as a target's are.
+  void optimize() const {
+    const OptimizeSettings& o = *m_.optimize;
+    const BlockReader r = root_.block("optimize");
+    if (o.objective.kind == ObjectiveKind::goal) {
+      goal_measurable(*r.member(o.objective.maximize ? "maximize" : "minimize"), o.objective.goal,
+                      o.objective.at_stage_index, "optimize");
+    }
+    const Checked* constraints = r.member("constraints");
+    for (std::size_t k = 0; k < o.constraints.size(); ++k) {
+      const OptimizeConstraint& c = o.constraints[k];
+      if (c.form == OptimizeConstraint::Form::limit) continue;
+      const Checked& item = constraints->items.at(k);
+      goal_measurable(*item.member(goal_spec(c.goal).key), c.goal, c.at_stage_index,
+                      fmt::format("optimize.constraints.{}", k + 1));
+    }
+  }
+
   // A goal the flight model can measure: the 3-D model's own only there; in the planar model an
   // inertial or orbit goal from the post-hoc injection, whose y1 comes from a stage flown by `at`.
-  void goal_measurable(const BlockReader& r, std::size_t j, const TargetGoal& g) const {
-    const GoalSpec& spec = goal_spec(g.kind);
+  // `value` is where the goal is written, `where` what measures it ("targets.1").
+  void goal_measurable(const Checked& value, GoalKind goal, std::size_t at_stage_index, const std::string& where) const {
+    const GoalSpec& spec = goal_spec(goal);
     if (!planar() || spec.scope == GoalScope::both) return;
-    const Checked& value = *r.member(spec.key);
+    const std::string written = value.type == Checked::Type::block ? "a bounded goal" : value.written;
     if (spec.scope == GoalScope::three_d_only) {
-      fail_semantic(value, value.written + " (" + std::string(spec.key) + ", a goal of flight: rotating_earth only)",
+      fail_semantic(value, written + " (" + std::string(spec.key) + ", a goal of flight: rotating_earth only)",
                     "a goal of the planar model: " + planar_goal_keys() + "; or flight: {model: rotating_earth}");
     }
     if (!m_.launch_site) {
-      fail_semantic(value, value.written + " (" + std::string(spec.key) + ", measured on the injection) without a launch_site",
+      fail_semantic(value, written + " (" + std::string(spec.key) + ", measured on the injection) without a launch_site",
                     "a launch_site block, whose after-the-fact injection (Eq. 25-26) gives " + std::string(spec.key) +
                         " in the planar model");
     }
-    const TargetSettings& t = m_.targets[j];
-    if (m_.launch_site->rotation_stage_index > t.at_stage_index) {
+    if (m_.launch_site->rotation_stage_index > at_stage_index) {
       const BlockReader site = root_.block("launch_site");
       fail_key(site, "rotation_stage",
-               fmt::format("{} (after {}, where targets.{} measures {})", site.member("rotation_stage")->written,
-                           m_.stages[t.at_stage_index].id, j + 1, spec.key),
+               fmt::format("{} (after {}, where {} measures {})", site.member("rotation_stage")->written,
+                           m_.stages[at_stage_index].id, where, spec.key),
                fmt::format("a rotation_stage at or before {}: the injection needs y1 from a stage already flown",
-                           m_.stages[t.at_stage_index].id));
+                           m_.stages[at_stage_index].id));
     }
   }
 

@@ -23,6 +23,20 @@ void reject_set_of_varied(const MissionSettings& settings, const Checked& missio
                                 target, start_key));
     }
   }
+  if (!settings.optimize) return;
+  const Checked& vary = *mission.member("optimize")->member("vary");
+  for (std::size_t j = 0; j < settings.optimize->vary.size(); ++j) {
+    const std::string& path = settings.optimize->vary[j].path;
+    if (!overrides.took(path)) continue;
+    // At the variable's path, as for a target: the optimiser is what overwrites the value.
+    fail_semantic(*vary.items.at(j).member("path"),
+                  fmt::format("{}, which --set {} also sets: optimize varies it, so the set value would be "
+                              "overwritten",
+                              path, path),
+                  fmt::format("a --set of a value optimize does not vary (to start it elsewhere, --set "
+                              "optimize.vary.{}.start)",
+                              j + 1));
+  }
 }
 
 }  // namespace ascent::loader

@@ -40,12 +40,17 @@ bool varied_by_a_target(const MissionSettings& m, const std::string& path) {
       if (v.path == path) return true;
     }
   }
+  if (m.optimize) {  // an optimisation's variables are refused alike
+    for (const OptimizeVariable& v : m.optimize->vary) {
+      if (v.path == path) return true;
+    }
+  }
   return false;
 }
 
 TEST(NumberPaths, EveryNumberIsReachedByThePathSetTakes) {
   std::size_t checked = 0;
-  std::size_t attitude_nodes = 0;  // tests/fixtures/good/rotating-earth-attitude.yaml's
+  std::size_t attitude_nodes = 0;  // tests/fixtures/good/*rotating-earth*.yaml's
   for (const std::string& file : shipped_missions()) {
     const MissionSettings m = load_mission_file(file);
     for (const loader::NumberPath& p : loader::number_paths(m)) {
@@ -72,7 +77,9 @@ TEST(NumberPaths, EveryNumberIsReachedByThePathSetTakes) {
     }
   }
   EXPECT_GT(checked, 300u);
-  EXPECT_EQ(attitude_nodes, 8u);  // burn1: 4 pitch and 2 heading nodes; burn2: 2 pitch nodes  // every mission's stages, environment, integrator, vehicle ...
+  // rotating-earth-attitude.yaml's burn1: 4 pitch and 2 heading nodes, burn2: 2 pitch nodes; and
+  // optimize-rotating-earth.yaml's same 8, less the 2 pitch nodes it optimises.
+  EXPECT_EQ(attitude_nodes, 14u);  // every mission's stages, environment, integrator, vehicle ...
 }
 
 TEST(NumberPaths, NamesAsTheWalkerNames) {
