@@ -37,6 +37,15 @@ bool is_targets_own(const MissionSettings& mission, const loader::NumberPath& p)
   return false;
 }
 
+// The optimiser adjusts its variables in every case, so a swept value there would be overwritten.
+bool is_optimized(const MissionSettings& mission, const loader::NumberPath& p) {
+  if (!mission.optimize) return false;
+  for (const OptimizeVariable& v : mission.optimize->vary) {
+    if (v.path == p.text) return true;
+  }
+  return false;
+}
+
 // In the vehicle form a stage's masses, flows, thrusts and diameter come from the vehicle.
 bool derived_in_vehicle_form(const MissionSettings& mission, const loader::NumberPath& p) {
   const auto parameter = stage_parameter_of(p);
@@ -44,7 +53,7 @@ bool derived_in_vehicle_form(const MissionSettings& mission, const loader::Numbe
 }
 
 bool sweepable(const MissionSettings& mission, const loader::NumberPath& p) {
-  if (is_targets_own(mission, p) || derived_in_vehicle_form(mission, p)) return false;
+  if (is_targets_own(mission, p) || is_optimized(mission, p) || derived_in_vehicle_form(mission, p)) return false;
   if (p.text == "integrator.tolerance") return mission.integrator.method == IntegratorMethod::dopri5;  // rk4 has none
   return p.field->key != "ignition_mass";  // a check on the bookkeeping, which nothing flies with
 }
@@ -133,6 +142,11 @@ SettingsPath resolve_settings_path(const MissionSettings& mission, std::string_v
                        fmt::format("the value targets.{} solves for", k + 1),
                        "a value no target varies: each case's target would overwrite it");
     }
+  }
+  if (const auto p = loader::find_number_path(mission, text); p && is_optimized(mission, *p)) {
+    throw InputError(InputError::Kind::semantic, "--vary", 0, 0, std::string(text), "a value optimize varies",
+                     "a value optimize does not vary: each case's optimisation would overwrite it (its start, min "
+                     "and max are optimize.vary's)");
   }
   if (const auto p = loader::find_number_path(mission, text); p && derived_in_vehicle_form(mission, *p)) {
     throw InputError(InputError::Kind::semantic, "--vary", 0, 0, std::string(text), "a value derived from the vehicle",

@@ -42,11 +42,13 @@ struct SettingsPath {
 };
 
 // Every number of this mission a sweep can vary, in a stable order (stages, the other blocks in
-// the table's order, targets). A target's own `vary` is left out: the target solves for it.
+// the table's order, targets). A target's own `vary` is left out: the target solves for it; so
+// is every path optimize varies.
 std::vector<SettingsPath> sweepable_paths(const MissionSettings& mission);
 
 // The path `text` of `mission`; throws InputError (file "--vary", exit 2) naming the nearest
-// path when there is none, and saying why when it names a target's own `vary`.
+// path when there is none, and saying why when it names a target's own `vary` or an optimize
+// variable.
 SettingsPath resolve_settings_path(const MissionSettings& mission, std::string_view text);
 
 // The value at `path`, SI.
