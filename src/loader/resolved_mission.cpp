@@ -311,6 +311,8 @@ Checked mission(const MissionSettings& m) {
   if (m.expect) c.members.emplace_back("expect", expect(*m.expect, m));
   if (m.vehicle) c.members.emplace_back("vehicle", vehicle(*m.vehicle));
   if (m.capability) c.members.emplace_back("capability", capability(*m.capability));
+  // Never an optimize block: the resolved mission flies the optimum (resolved_settings.h), and a
+  // file with one would search again from it.
   return c;
 }
 

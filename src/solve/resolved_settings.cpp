@@ -51,6 +51,16 @@ std::string capability_text(const CapabilitySettings& settings, const Capability
                      with_unit(settings.minimum, unit));
 }
 
+// "optimised: maximize final_mass over 2 values"; a goal objective names its stage.
+std::string optimize_text(const MissionSettings& mission, const OptimizeSettings& settings) {
+  const OptimizeObjective& o = settings.objective;
+  std::string objective = o.kind == ObjectiveKind::goal
+                              ? fmt::format("{} at {}", loader::goal_spec(o.goal).key, mission.stages.at(o.at_stage_index).id)
+                              : std::string(loader::name_of(loader::objective_choices(), o.kind));
+  return fmt::format("optimised: {} {} over {} value{}", o.maximize ? "maximize" : "minimize", objective,
+                     settings.vary.size(), settings.vary.size() == 1 ? "" : "s");
+}
+
 std::string relative_to(const std::string& file, const fs::path& folder) {
   if (file.empty()) return file;
   const fs::path relative = fs::path(file).lexically_relative(fs::absolute(folder).lexically_normal());
@@ -97,6 +107,12 @@ MissionSettings resolved_settings(const MissionSettings& mission, const Summary&
   }
   m.targets.clear();
   if (m.expect) m.expect->targets.clear();
+  // The optimum is already in the settings (the optimiser writes it there, solve/optimize.h); the
+  // block itself goes, as the targets do, so the file flies the optimum without searching.
+  if (m.optimize) {
+    solved.push_back(optimize_text(m, *m.optimize));
+    m.optimize.reset();
+  }
 
   std::string joined;
   for (const std::string& s : solved) joined += (joined.empty() ? "" : "; ") + s;

@@ -16,7 +16,8 @@ namespace ascent {
 //   derived into the later stages again, as the solve derived them;
 // - with a capability block, the payload found is the vehicle's, its stages derived again, and
 //   the targets' values are those of the final flight at that payload;
-// - no targets and no capability; `expect` keeps everything but its targets and capability;
+// - no targets, no capability and no optimize block (the optimum is in the settings as given);
+//   `expect` keeps everything but its targets and capability;
 // - `name` has "-resolved" appended (so its default output folder is another) and
 //   `description` says, on one line, what was solved;
 // - table files are named relative to `folder`, where the file is written, so that the folder
