@@ -216,6 +216,23 @@ TEST(ResolvedSettings, TheNameStaysWithinItsLimit) {
   EXPECT_EQ(load_mission_text(resolved_mission_yaml(r), "r.yaml").name, r.name);  // the loader takes it
 }
 
+TEST(ResolvedSettings, TheOptimizeBlockGoesAndTheDescriptionSaysWhatWasOptimised) {
+  // The optimum is in the settings the optimiser hands over; the file must not search again.
+  const MissionSettings m = load_mission_file(kSource + "/tests/fixtures/good/optimize-planar.yaml");
+  ASSERT_TRUE(m.optimize.has_value());
+  const MissionSettings r = resolved_settings(m, converged({}), kFolder);
+  EXPECT_FALSE(r.optimize.has_value());
+  EXPECT_EQ(r.description, "fixture-optimize resolved: optimised: maximize speed at coast1 over 2 values");
+  const std::string yaml = resolved_mission_yaml(r);
+  EXPECT_EQ(yaml.find("\noptimize:"), std::string::npos) << yaml;
+  expect_same_stages(load_mission_text(yaml, "r.yaml").stages, m.stages);
+  // Nor does the resolved tree write the block of a mission that still has it.
+  EXPECT_EQ(resolved_mission_yaml(m).find("\noptimize:"), std::string::npos);
+  const MissionSettings vehicle = load_mission_file(kSource + "/tests/fixtures/good/optimize-vehicle.yaml");
+  EXPECT_EQ(resolved_settings(vehicle, converged({}), kFolder).description,
+            "vehicle-fixture-optimize resolved: optimised: maximize payload over 2 values");
+}
+
 TEST(ResolvedSettings, OnlyAnOkSolveOfThisMissionResolves) {
   const MissionSettings m = load_mission_file(kSource + "/tests/fixtures/good/minimal.yaml");
   Summary failed = converged({{-0.001}});
