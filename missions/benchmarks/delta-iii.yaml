@@ -4,29 +4,13 @@ description: >-
   Betts' Delta III launch to a geosynchronous transfer orbit (Practical Methods for Optimal Control
   Using Nonlinear Programming, 2nd ed., section 6.15; PSOPT's `launch` example flies the same data):
   nine solid boosters, a first and a second stage, in four stages of motion over a rotating
-  spherical Earth. This file is the benchmark's flight with a hand-made steering guess (pitch and
-  heading node tables); the optimum Betts publishes maximises the final mass, 7529.712 kg at
-  t_f = 924.14 s, into a = 24361.14 km, e = 0.7308, i = 28.5 deg, RAAN 269.8 deg, argument of
-  perigee 130.5 deg. The steering below is a hand-tuned guess (pitch and heading nodes, rounded
-  after a throw-away Nelder-Mead search on the orbit elements); with phase4's guessed 650 s it
-  ends at 7845.43 kg in a = 18022.7 km, e = 0.63600 (perigee 182.2 km, apogee 23107 km),
-  i = 28.524 deg, RAAN 269.755 deg, argument of perigee 129.793 deg: the plane and the line of
-  apsides are nearly Betts', the apogee is short by the 13 s of burn the optimum adds (flown
-  663.14 s, the same steering gives a = 21738 km). No angle of attack above 10 deg at q >= 1 kPa
-  (no warning); max q 35.3 kPa at 55 s, max acceleration 3.80 g. No expect block yet: the
-  optimize block and what it must reach come with the optimiser.
-
-# The data (Betts section 6.15; the same numbers in PSOPT examples/launch):
-#   solid booster (x9): 19290 kg each, 17010 kg of it propellant (dry 2280 kg), 628500 N, 75.2 s
-#   stage 1:           104380 kg, 95550 kg propellant (dry 8830 kg), 1083100 N, 261 s
-#   stage 2:            19300 kg, 16820 kg propellant (dry 2480 kg), 110094 N, 700 s (at most)
-#   payload:             4164 kg
-# Thrust is constant (no back-pressure loss: thrust_ratio 1, whatever the atmosphere's pressure);
-# each engine group's mass flow is its propellant over its burn time:
-#   booster 17010 / 75.2 = 226.1968085106383 kg/s, stage 1 95550 / 261 = 366.0919540229885 kg/s,
-#   stage 2 16820 / 700 = 24.02857142857143 kg/s.
-# The numbers below were computed in exact rational arithmetic, then written as the shortest
-# decimal that reads back to the nearest double.
+  spherical Earth, the final mass maximised into a = 24361.14 km, e = 0.7308, i = 28.5 deg, RAAN
+  269.8 deg, argument of perigee 130.5 deg (true anomaly free). The published optimum is 7529.712 kg
+  at t_f = 924.14 s (Betts; PSOPT 7529.661, YAPSS 7529.712, ASSET 7529.749). The steering is a pitch
+  and a heading table per stage of motion (23 values with phase4's duration), started from a plain
+  guess: pitch falling in straight lines from 89 deg at lift-off to -15 deg at the end, heading due
+  east throughout, phase4 burning 650 s. From there SLSQP first finds a feasible point (the guess
+  misses the apogee by 28000 km), then the optimum: about 7529.59 kg at t_f = 924.14 s.
 
 flight:
   model: rotating_earth
@@ -50,10 +34,6 @@ launch_site:
   azimuth: 90 deg         # due east: the launch plane, and the default heading
 
 stages:
-  # 0 - 75.2 s: six boosters and stage 1 burn; the other three boosters are carried unlit.
-  #   initial mass 4164 + 19300 + 104380 + 9 x 19290 = 301454 kg
-  #   mass flow 6 x 17010 / 75.2 + 95550 / 261 = 14092925/8178 = 1723.2728050868184 kg/s
-  #   thrust 6 x 628500 + 1083100 = 4854100 N
   - id: phase1
     duration: 75.2 s
     initial_mass: 301454 kg
@@ -63,12 +43,8 @@ stages:
     diameter: 4 m          # S = pi d^2 / 4 = 4 pi m^2
     intervals: 100         # rk4 only; dopri5 chooses its steps
     attitude:
-      pitch: [[0 s, 90 deg], [10 s, 90 deg], [75.2 s, 28 deg]]
-      heading: [[0 s, 90 deg], [75.2 s, 90.6 deg]]
-  # 75.2 - 150.4 s: the six spent boosters dropped (6 x 2280 = 13680 kg); three boosters and stage 1 burn.
-  #   initial mass 301454 - 1723.2728... x 75.2 - 13680 = 13761998/87 = 158183.88505747126 kg
-  #   mass flow 3 x 17010 / 75.2 + 95550 / 261 = 17086825/16356 = 1044.6823795549035 kg/s
-  #   thrust 3 x 628500 + 1083100 = 2968600 N
+      pitch: [[0 s, 89 deg], [25 s, 80 deg], [50 s, 65 deg], [75.2 s, 50 deg]]
+      heading: [[0 s, 90 deg], [75.2 s, 90 deg]]
   - id: phase2
     duration: 75.2 s
     initial_mass: 158183.88505747126 kg
@@ -78,12 +54,8 @@ stages:
     diameter: 4 m
     intervals: 100
     attitude:
-      pitch: [[0 s, 28 deg], [75.2 s, 26 deg]]
-      heading: [[0 s, 90.6 deg], [75.2 s, 90.6 deg]]
-  # 150.4 - 261 s: the last three spent boosters dropped (3 x 2280 = 6840 kg); stage 1 alone.
-  #   initial mass 158183.885... - 1044.682... x 75.2 - 6840 = 6332188/87 = 72783.77011494253 kg
-  #   mass flow 95550 / 261 = 31850/87 = 366.0919540229885 kg/s
-  #   thrust 1083100 N; it ends at 4164 + 19300 + 8830 = 32294 kg, stage 1 empty
+      pitch: [[0 s, 50 deg], [37.6 s, 40 deg], [75.2 s, 30 deg]]
+      heading: [[0 s, 90 deg], [75.2 s, 90 deg]]
   - id: phase3
     duration: 110.6 s
     initial_mass: 72783.77011494253 kg
@@ -93,20 +65,51 @@ stages:
     diameter: 4 m
     intervals: 100
     attitude:
-      pitch: [[0 s, 26 deg], [110.6 s, 18 deg]]
-      heading: [[0 s, 90.6 deg], [110.6 s, 93 deg]]
-  # from 261 s: stage 1's dry mass dropped (8830 kg); stage 2 to a free final time (at most 700 s).
-  #   initial mass 32294 - 8830 = 4164 + 19300 = 23464 kg
-  #   mass flow 16820 / 700 = 841/35 = 24.02857142857143 kg/s
-  #   thrust 110094 N; the duration is the guess the optimiser starts from
+      pitch: [[0 s, 30 deg], [55.3 s, 20 deg], [110.6 s, 10 deg]]
+      heading: [[0 s, 90 deg], [110.6 s, 90 deg]]
   - id: phase4
-    duration: 650 s
+    duration: 650 s        # a guess; optimised below, at most 700 s (stage 2's propellant)
     initial_mass: 23464 kg
     mass_flow: 24.02857142857143 kg/s
     vacuum_thrust: 110094 N
     thrust_ratio: 1
     diameter: 4 m
     intervals: 650
-    attitude:
-      pitch: [[0 s, 19 deg], [325 s, 6 deg], [650 s, 0 deg]]
-      heading: [[0 s, 92.5 deg], [650 s, 111 deg]]
+    attitude:             # nodes out to 700 s, the longest burn, so that every duration is steered
+      pitch: [[0 s, 25 deg], [220 s, 10 deg], [440 s, -5 deg], [700 s, -15 deg]]
+      heading: [[0 s, 90 deg], [700 s, 90 deg]]
+
+# Every node angle varies: pitch from 0 to 90 deg (phase4, past circular speed, may point below
+# the horizon: -45 to 60 deg), heading from 45 to 135 deg. Node times stay where they are.
+optimize:
+  maximize: final_mass
+  vary:
+    - {path: phase1.attitude.pitch.1, start: 89 deg, min: 0 deg, max: 90 deg}
+    - {path: phase1.attitude.pitch.2, start: 80 deg, min: 0 deg, max: 90 deg}
+    - {path: phase1.attitude.pitch.3, start: 65 deg, min: 0 deg, max: 90 deg}
+    - {path: phase1.attitude.pitch.4, start: 50 deg, min: 0 deg, max: 90 deg}
+    - {path: phase1.attitude.heading.1, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase1.attitude.heading.2, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase2.attitude.pitch.1, start: 50 deg, min: 0 deg, max: 90 deg}
+    - {path: phase2.attitude.pitch.2, start: 40 deg, min: 0 deg, max: 90 deg}
+    - {path: phase2.attitude.pitch.3, start: 30 deg, min: 0 deg, max: 90 deg}
+    - {path: phase2.attitude.heading.1, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase2.attitude.heading.2, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase3.attitude.pitch.1, start: 30 deg, min: 0 deg, max: 90 deg}
+    - {path: phase3.attitude.pitch.2, start: 20 deg, min: 0 deg, max: 90 deg}
+    - {path: phase3.attitude.pitch.3, start: 10 deg, min: 0 deg, max: 90 deg}
+    - {path: phase3.attitude.heading.1, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase3.attitude.heading.2, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase4.attitude.pitch.1, start: 25 deg, min: -45 deg, max: 60 deg}
+    - {path: phase4.attitude.pitch.2, start: 10 deg, min: -45 deg, max: 60 deg}
+    - {path: phase4.attitude.pitch.3, start: -5 deg, min: -45 deg, max: 60 deg}
+    - {path: phase4.attitude.pitch.4, start: -15 deg, min: -45 deg, max: 60 deg}
+    - {path: phase4.attitude.heading.1, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase4.attitude.heading.2, start: 90 deg, min: 45 deg, max: 135 deg}
+    - {path: phase4.duration, start: 650 s, min: 300 s, max: 700 s}
+  constraints:
+    - {at: phase4, semi_major_axis: 24361.14 km, tolerance: 0.1 km}
+    - {at: phase4, eccentricity: 0.7308, tolerance: 1e-6}
+    - {at: phase4, inclination: 28.5 deg, tolerance: 1e-4 deg}
+    - {at: phase4, raan: 269.8 deg, tolerance: 1e-4 deg}
+    - {at: phase4, argument_of_perigee: 130.5 deg, tolerance: 1e-4 deg}

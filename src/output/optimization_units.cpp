@@ -27,21 +27,6 @@ const loader::GoalSpec* goal_by_key(std::string_view key) {
 
 }  // namespace
 
-std::string objective_name(const OptimizeObjective& objective) {
-  switch (objective.kind) {
-    case ObjectiveKind::final_mass: return "final_mass";
-    case ObjectiveKind::final_time: return "final_time";
-    case ObjectiveKind::payload: return "payload";
-    case ObjectiveKind::goal: return goal_name(objective.goal);
-  }
-  return "objective";
-}
-
-std::string constraint_goal_name(const OptimizeConstraint& constraint) {
-  if (constraint.form != OptimizeConstraint::Form::limit) return goal_name(constraint.goal);
-  return constraint.limit == FlightLimit::max_dynamic_pressure ? "max_dynamic_pressure" : "max_acceleration";
-}
-
 const char* objective_unit(std::string_view objective) {
   if (objective == "final_mass" || objective == "payload") return "kg";
   if (objective == "final_time") return "s";

@@ -8,15 +8,9 @@
 #include <string_view>
 
 #include "settings/mission_settings.h"
+#include "solve/optimization_flight.h"  // objective_name, constraint_goal_name
 
 namespace ascent {
-
-// "final_mass", "final_time", "payload", or the goal's key ("apogee_altitude").
-std::string objective_name(const OptimizeObjective& objective);
-
-// A constraint's goal key as the outputs name it: the goal's ("perigee_altitude"), or
-// "max_dynamic_pressure" / "max_acceleration" for a flight limit.
-std::string constraint_goal_name(const OptimizeConstraint& constraint);
 
 // The SI unit of an objective by its name (OptimizationResult::objective): "kg" for final_mass and
 // payload, "s" for final_time, the goal's for a goal key; "" when dimensionless or unknown.

@@ -42,6 +42,11 @@ std::string objective_name(const OptimizeObjective& objective) {
   return "objective";
 }
 
+std::string constraint_goal_name(const OptimizeConstraint& constraint) {
+  if (constraint.form != OptimizeConstraint::Form::limit) return std::string(loader::goal_spec(constraint.goal).key);
+  return constraint.limit == FlightLimit::max_dynamic_pressure ? "max_dynamic_pressure" : "max_acceleration";
+}
+
 OptimizationMeasure measure_optimization_flight(const MissionSettings& mission) {
   const OptimizeSettings& settings = mission.optimize.value();
   const FlightPlan plan = make_flight_plan(mission, mission.stages);

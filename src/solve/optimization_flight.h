@@ -30,4 +30,8 @@ OptimizationMeasure measure_optimization_flight(const MissionSettings& mission);
 // The objective's name as reports show it: final_mass, final_time, payload, or the goal's key.
 std::string objective_name(const OptimizeObjective& objective);
 
+// A constraint's goal key as reports name it: the goal's ("perigee_altitude"), or
+// max_dynamic_pressure / max_acceleration for a flight limit.
+std::string constraint_goal_name(const OptimizeConstraint& constraint);
+
 }  // namespace ascent

@@ -37,12 +37,8 @@ OptimizationResult result_at(const MissionSettings& mission, const ScaledProblem
   for (std::size_t i = 0; i < settings.constraints.size(); ++i) {
     const OptimizeConstraint& c = settings.constraints[i];
     OptimizationConstraint out;
-    if (c.form == OptimizeConstraint::Form::limit) {
-      out.goal = c.limit == FlightLimit::max_dynamic_pressure ? "max_dynamic_pressure" : "max_acceleration";
-    } else {
-      out.at = mission.stages.at(c.at_stage_index).id;
-      out.goal = std::string(loader::goal_spec(c.goal).key);
-    }
+    out.goal = constraint_goal_name(c);
+    if (c.form != OptimizeConstraint::Form::limit) out.at = mission.stages.at(c.at_stage_index).id;
     out.value = point.measure.flew() ? point.measure.constraint_values[i] : std::nan("");
     out.violation = point.measure.flew() ? constraint_violation(c, out.value) : std::nan("");
     out.tolerance = c.tolerance;
