@@ -113,3 +113,15 @@ optimize:
     - {at: phase4, inclination: 28.5 deg, tolerance: 1e-4 deg}
     - {at: phase4, raan: 269.8 deg, tolerance: 1e-4 deg}
     - {at: phase4, argument_of_perigee: 130.5 deg, tolerance: 1e-4 deg}
+
+# A regression guard (this program's optimum, 0.124 kg below Betts' 7529.712 kg), and the orbit.
+expect:
+  final:
+    mass: {value: 7529.587 kg, tolerance: 0.05 kg}
+    time: {value: 924.144 s, tolerance: 0.01 s}
+  injection:
+    semi_major_axis: {value: 24361.14 km, tolerance: 0.1 km}
+    eccentricity: {value: 0.7308, tolerance: 1e-6}
+    inclination: {value: 28.5 deg, tolerance: 1e-4 deg}
+    raan: {value: 269.8 deg, tolerance: 1e-4 deg}
+    argument_of_perigee: {value: 130.5 deg, tolerance: 1e-4 deg}

@@ -8,6 +8,7 @@
 
 #include "loader/field_table.h"
 #include "loader/si_units.h"
+#include "solve/optimization_point.h"
 #include "solve/payload_capability.h"
 #include "solve/set_values.h"
 #include "vehicle/derive_stages.h"
@@ -51,14 +52,16 @@ std::string capability_text(const CapabilitySettings& settings, const Capability
                      with_unit(settings.minimum, unit));
 }
 
-// "optimised: maximize final_mass over 2 values"; a goal objective names its stage.
-std::string optimize_text(const MissionSettings& mission, const OptimizeSettings& settings) {
+// "optimised: maximize final_mass = 7529.59 kg over 2 values"; a goal objective names its stage.
+std::string optimize_text(const MissionSettings& mission, const OptimizeSettings& settings,
+                          const OptimizationResult& result) {
   const OptimizeObjective& o = settings.objective;
   std::string objective = o.kind == ObjectiveKind::goal
                               ? fmt::format("{} at {}", loader::goal_spec(o.goal).key, mission.stages.at(o.at_stage_index).id)
                               : std::string(loader::name_of(loader::objective_choices(), o.kind));
-  return fmt::format("optimised: {} {} over {} value{}", o.maximize ? "maximize" : "minimize", objective,
-                     settings.vary.size(), settings.vary.size() == 1 ? "" : "s");
+  const char* unit = o.kind == ObjectiveKind::goal ? si_unit(o.goal) : o.kind == ObjectiveKind::final_time ? "s" : "kg";
+  return fmt::format("optimised: {} {} = {} over {} value{}", o.maximize ? "maximize" : "minimize", objective,
+                     with_unit(result.objective_value, unit), settings.vary.size(), settings.vary.size() == 1 ? "" : "s");
 }
 
 std::string relative_to(const std::string& file, const fs::path& folder) {
@@ -107,10 +110,18 @@ MissionSettings resolved_settings(const MissionSettings& mission, const Summary&
   }
   m.targets.clear();
   if (m.expect) m.expect->targets.clear();
-  // The optimum is already in the settings (the optimiser writes it there, solve/optimize.h); the
-  // block itself goes, as the targets do, so the file flies the optimum without searching.
+  // The optimum is written as the optimiser flew it (solve/optimization_point.h); the block itself
+  // goes, as the targets do, so the file flies the optimum without searching.
   if (m.optimize) {
-    solved.push_back(optimize_text(m, *m.optimize));
+    if (!summary.optimization || summary.optimization->variables.size() != m.optimize->vary.size()) {
+      throw std::logic_error("resolved_settings: an optimize mission without its optimum");
+    }
+    std::vector<double> values;
+    for (const OptimizationVariable& v : summary.optimization->variables) values.push_back(v.value);
+    if (const std::string problem = OptimizationPoint(m).write(m, values); !problem.empty()) {
+      throw std::logic_error("resolved_settings: an optimum that does not fly: " + problem);  // it flew
+    }
+    solved.push_back(optimize_text(m, *m.optimize, *summary.optimization));
     m.optimize.reset();
   }
 

@@ -4,10 +4,12 @@
 # src/physics). missions/benchmarks/delta-iii.yaml is solved; its mission-resolved.yaml flown
 # again by the script must agree with summary.json (every stage end and the final state) and the
 # last trajectory row's ECI state to 1e-8 relative (measured: ~1e-11; the program flies dopri5 at
-# 1e-10, the script DOP853 at 1e-12). The comparison must also see a difference: against the
-# summary of a flight with one attitude node moved by 0.01 deg it exits 1. --orbit holds for the
-# elements ascent reports and fails for Betts' target, which the hand-made guess does not reach;
-# a mission outside the script's subset (a tilt window) exits 2 and names the feature.
+# 1e-10, the script DOP853 at 1e-12). The solve optimises (the mission's optimize block), so this
+# is the independent re-flight of the optimum: it must reach Betts' target orbit (--orbit, to 1 km
+# on a, 1e-4 on e, 0.01 deg on the angles), while the mission's unoptimised guess, flown with the
+# block's start values, must not. The comparison must also see a difference: against the summary
+# of the optimum with one attitude node moved by 0.01 deg it exits 1. A mission outside the
+# script's subset (a tilt window) exits 2 and names the feature.
 source "$(dirname "$0")/lib.sh"
 
 cd "$SOURCE_DIR" || exit 2
@@ -25,25 +27,34 @@ expect_status agree 0
 expect_out_contains agree "summary: agrees"
 expect_out_contains agree "end of phase3:"
 expect_out_contains agree "trajectory.csv last row"
-expect_out_contains agree "final mass      7845.42857143 kg"
+expect_out_contains agree "final mass      7529.5"
 
-# One node moved by 0.01 deg: the re-flight of the unchanged mission must now disagree.
-run moved "$ASCENT" solve "$mission" --out "$SCRATCH/moved" --set "phase2.attitude.pitch.2=26.01 deg"
+# One node of the optimum moved by 0.01 deg: the re-flight of the optimum must now disagree.
+node=$(json_field "$SCRATCH/delta/summary.json" \
+  'repr([v["value"] for v in d["optimization"]["variables"] if v["path"] == "phase2.attitude.pitch.2"][0] + 1.7453292519943296e-4)')
+run moved "$ASCENT" solve "$SCRATCH/delta/mission-resolved.yaml" --out "$SCRATCH/moved" --set "phase2.attitude.pitch.2=$node"
 expect_status moved 0
 run disagree "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --summary "$SCRATCH/moved/summary.json" \
   --tolerance 1e-8
 expect_status disagree 1
 expect_out_contains disagree "summary: DISAGREES"
 
-# --orbit: the elements ascent itself reports hold; Betts' target orbit does not (a guess).
+# --orbit: the optimum reaches Betts' target orbit; so do the elements ascent itself reports.
+run orbit_betts "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --orbit 24361.14,0.7308,28.5,269.8,130.5
+expect_status orbit_betts 0
+expect_out_contains orbit_betts "orbit: holds"
 elements=$(json_field "$SCRATCH/delta/summary.json" \
   '",".join(repr(d["injection"][k]) for k in ("semi_major_axis_km", "eccentricity", "inclination_deg", "raan_deg", "argument_of_perigee_deg"))')
 run orbit_own "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --orbit "$elements"
 expect_status orbit_own 0
 expect_out_contains orbit_own "orbit: holds"
-run orbit_betts "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/delta/mission-resolved.yaml" --orbit 24361.14,0.7308,28.5,269.8,130.5
-expect_status orbit_betts 1
-expect_out_contains orbit_betts "orbit: DOES NOT HOLD"
+# The guess (the mission without its optimize block) misses it.
+sed '/^optimize:/,$d' "$mission" > "$SCRATCH/guess.yaml"
+run solve_guess "$ASCENT" solve "$SCRATCH/guess.yaml" --out "$SCRATCH/guess"
+expect_status solve_guess 0
+run orbit_guess "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/guess/mission-resolved.yaml" --orbit 24361.14,0.7308,28.5,269.8,130.5
+expect_status orbit_guess 1
+expect_out_contains orbit_guess "orbit: DOES NOT HOLD"
 
 # Outside the subset: exit 2, naming the feature.
 run solve_tilt "$ASCENT" solve missions/rotating-earth/cape-canaveral-due-east.yaml --out "$SCRATCH/cape"
