@@ -4,6 +4,7 @@
 
 #include "loader/field_table.h"
 #include "output/text_table.h"
+#include "solve/optimization_point.h"
 #include "solve/payload_capability.h"
 #include "solve/set_values.h"
 #include "vehicle/derive_stages.h"
@@ -11,9 +12,13 @@
 namespace ascent {
 namespace {
 
-// The mission as the summary's flight flew it: at the capability payload, when one was solved.
+// The mission as the summary's flight flew it: at the capability payload, when one was solved, or
+// at the optimisation's point.
 MissionSettings as_flown(const Summary& summary, const MissionSettings& mission) {
   if (summary.capability && mission.vehicle) return with_payload(mission, summary.capability->payload_kg);
+  if (summary.optimization && mission.optimize && !summary.optimization->variables.empty()) {
+    if (std::optional<MissionSettings> at = mission_at_result(mission, *summary.optimization)) return *at;
+  }
   return mission;
 }
 

@@ -42,4 +42,14 @@ std::optional<MissionSettings> OptimizationPoint::mission_at(const MissionSettin
   return m;
 }
 
+std::optional<MissionSettings> mission_at_result(const MissionSettings& mission, const OptimizationResult& result) {
+  if (!mission.optimize || result.variables.size() != mission.optimize->vary.size()) {
+    throw std::logic_error("optimize: a result that is not this mission's");
+  }
+  std::vector<double> values;
+  for (const OptimizationVariable& v : result.variables) values.push_back(v.value);
+  std::string problem;
+  return OptimizationPoint(mission).mission_at(mission, values, problem);
+}
+
 }  // namespace ascent

@@ -10,6 +10,7 @@
 #include "loader/number_paths.h"
 #include "settings/mission_settings.h"
 #include "solve/set_values.h"
+#include "solve/summary.h"
 
 namespace ascent {
 
@@ -41,5 +42,10 @@ class OptimizationPoint {
   std::vector<Variable> variables_;
   bool moves_plan_ = false;
 };
+
+// `mission` (with its optimize block) at the point `result` reports, written through
+// OptimizationPoint: the flight the summary shows; nullopt when its values cannot fly (a start out
+// of range). Throws std::logic_error when the result is not this mission's.
+std::optional<MissionSettings> mission_at_result(const MissionSettings& mission, const OptimizationResult& result);
 
 }  // namespace ascent

@@ -123,10 +123,16 @@ Summary solve_optimization(const MissionSettings& mission, const SolveObservers&
   }
 
   // The final flight at the point reported, as any solve flies it: with every output.
-  std::string problem_text;
-  MissionSettings at = *OptimizationPoint(mission).mission_at(mission, problem.values_at(reported->u), problem_text);
-  at.optimize.reset();
-  Summary summary = solve_mission(at, observers);
+  std::optional<MissionSettings> at = mission_at_result(mission, result);
+  Summary summary;
+  if (at) {
+    at->optimize.reset();
+    summary = solve_mission(*at, observers);
+  } else {
+    summary.flight_model = mission.flight.model;
+    summary.termination = reported->measure.failure.value_or(Termination::parameter_out_of_range);
+    summary.reason = reported->measure.failure_reason;
+  }
   summary.mission = mission.name;
   summary.optimization = std::move(result);
   if (summary.ok() && termination != Termination::ok) {

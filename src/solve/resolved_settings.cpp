@@ -113,14 +113,10 @@ MissionSettings resolved_settings(const MissionSettings& mission, const Summary&
   // The optimum is written as the optimiser flew it (solve/optimization_point.h); the block itself
   // goes, as the targets do, so the file flies the optimum without searching.
   if (m.optimize) {
-    if (!summary.optimization || summary.optimization->variables.size() != m.optimize->vary.size()) {
-      throw std::logic_error("resolved_settings: an optimize mission without its optimum");
-    }
-    std::vector<double> values;
-    for (const OptimizationVariable& v : summary.optimization->variables) values.push_back(v.value);
-    if (const std::string problem = OptimizationPoint(m).write(m, values); !problem.empty()) {
-      throw std::logic_error("resolved_settings: an optimum that does not fly: " + problem);  // it flew
-    }
+    if (!summary.optimization) throw std::logic_error("resolved_settings: an optimize mission without its optimum");
+    std::optional<MissionSettings> optimum = mission_at_result(m, *summary.optimization);
+    if (!optimum) throw std::logic_error("resolved_settings: an optimum that does not fly");  // it flew
+    m = std::move(*optimum);
     solved.push_back(optimize_text(m, *m.optimize, *summary.optimization));
     m.optimize.reset();
   }

@@ -8,7 +8,7 @@
 # For every shipped mission and every fixture under tests/fixtures/good and tests/fixtures/newton:
 # solve it; if it ends ok, solve its mission-resolved.yaml and require trajectory.csv (and
 # injection-table.csv) byte-identical and summary.json identical but for what the first solve
-# iterated (mission name, targets, capability, mission_resolved), and the file valid against the
+# iterated (mission name, targets, capability, optimization, mission_resolved), and the file valid against the
 # schema as another YAML 1.2 reader (ruamel) reads it; if it fails, require no file.
 # Then table files named relative to the new file, and an explicitly failed solve.
 source "$(dirname "$0")/lib.sh"
@@ -57,10 +57,12 @@ if second["targets"]:
     problems.append(f"the second solve iterated: {len(second['targets'])} target(s)")
 if "capability" in second:
     problems.append("the second solve searched a capability")
+if second.get("optimization") is not None:
+    problems.append("the second solve optimised")
 if second["mission"] != first["mission"] + "-resolved":
     problems.append(f"mission {second['mission']!r}, expected {first['mission']!r} + '-resolved'")
 # What the first solve iterated, and the mission's own text, aside: everything else is the flight.
-for key in sorted((set(first) | set(second)) - {"mission", "targets", "capability", "mission_resolved"}):
+for key in sorted((set(first) | set(second)) - {"mission", "targets", "capability", "optimization", "mission_resolved"}):
     if first.get(key) != second.get(key):
         problems.append(f"{key}: {json.dumps(first.get(key))[:200]} then {json.dumps(second.get(key))[:200]}")
 for p in problems:
@@ -77,6 +79,7 @@ PY
   fi
   grep -q '^targets:' "$resolved" && fail "$mission: mission-resolved.yaml still has targets"
   grep -q '^capability:' "$resolved" && fail "$mission: mission-resolved.yaml still has a capability block"
+  grep -q '^optimize:' "$resolved" && fail "$mission: mission-resolved.yaml still has an optimize block"
 done
 # The suite must keep both kinds, or half of this test would pass vacuously.
 ((ok_count >= 15)) || fail "only $ok_count missions and fixtures solved ok"

@@ -216,21 +216,41 @@ TEST(ResolvedSettings, TheNameStaysWithinItsLimit) {
   EXPECT_EQ(load_mission_text(resolved_mission_yaml(r), "r.yaml").name, r.name);  // the loader takes it
 }
 
-TEST(ResolvedSettings, TheOptimizeBlockGoesAndTheDescriptionSaysWhatWasOptimised) {
-  // The optimum is in the settings the optimiser hands over; the file must not search again.
+// An ok optimisation's summary: its optimum at `values`, one per vary path.
+Summary optimised(const MissionSettings& m, const std::vector<double>& values, double objective) {
+  Summary s;
+  OptimizationResult& r = s.optimization.emplace();
+  r.status = "optimal";
+  r.objective_value = objective;
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    const OptimizeVariable& v = m.optimize->vary[j];
+    r.variables.push_back({v.path, values[j], v.min, v.max, false});
+  }
+  return s;
+}
+
+TEST(ResolvedSettings, TheOptimumIsAppliedTheOptimizeBlockGoesAndTheDescriptionSaysWhatWasOptimised) {
+  // The optimum replaces the start values, as the optimiser wrote them; the file must not search again.
   const MissionSettings m = load_mission_file(kSource + "/tests/fixtures/good/optimize-planar.yaml");
   ASSERT_TRUE(m.optimize.has_value());
-  const MissionSettings r = resolved_settings(m, converged({}), kFolder);
+  const MissionSettings r = resolved_settings(m, optimised(m, {-0.004, 12.5}, 2500.0), kFolder);
   EXPECT_FALSE(r.optimize.has_value());
-  EXPECT_EQ(r.description, "fixture-optimize resolved: optimised: maximize speed at coast1 over 2 values");
+  EXPECT_EQ(r.description, "fixture-optimize resolved: optimised: maximize speed at coast1 = 2500 m/s over 2 values");
+  EXPECT_EQ(r.stages[0].tilt->amplitude_rad_s, -0.004);
+  EXPECT_EQ(r.stages[0].tilt->start_s, 12.5);
   const std::string yaml = resolved_mission_yaml(r);
   EXPECT_EQ(yaml.find("\noptimize:"), std::string::npos) << yaml;
-  expect_same_stages(load_mission_text(yaml, "r.yaml").stages, m.stages);
+  expect_same_stages(load_mission_text(yaml, "r.yaml").stages, r.stages);
   // Nor does the resolved tree write the block of a mission that still has it.
   EXPECT_EQ(resolved_mission_yaml(m).find("\noptimize:"), std::string::npos);
+  // The vehicle form: the payload found is the vehicle's, its stages derived again.
   const MissionSettings vehicle = load_mission_file(kSource + "/tests/fixtures/good/optimize-vehicle.yaml");
-  EXPECT_EQ(resolved_settings(vehicle, converged({}), kFolder).description,
-            "vehicle-fixture-optimize resolved: optimised: maximize payload over 2 values");
+  const MissionSettings rv = resolved_settings(vehicle, optimised(vehicle, {5000.0, -0.002}, 5000.0), kFolder);
+  EXPECT_EQ(rv.description, "vehicle-fixture-optimize resolved: optimised: maximize payload = 5000 kg over 2 values");
+  EXPECT_EQ(rv.vehicle->payload_kg, 5000.0);
+  EXPECT_EQ(rv.stages.back().initial_mass_kg, with_payload(vehicle, 5000.0).stages.back().initial_mass_kg);
+  // An optimize mission's summary without its optimum is not an ok solve of it.
+  EXPECT_THROW(resolved_settings(m, converged({}), kFolder), std::logic_error);
 }
 
 TEST(ResolvedSettings, OnlyAnOkSolveOfThisMissionResolves) {
