@@ -504,6 +504,11 @@ def render_table(table, describer, schema):
         groups = node.get(keyword, [])
         if groups and not all(set(g) == {"required"} for g in groups):
             notes.append(f"Also {code(keyword)}: {code(json.dumps(groups))}.")
+    # Keys that exclude each other: allOf [{not: {required: [a, b]}}, ...].
+    pairs = [g["not"]["required"] for g in node.get("allOf", [])
+             if set(g) == {"not"} and isinstance(g["not"], dict) and set(g["not"]) == {"required"}]
+    if pairs:
+        notes.append("Not together: " + "; ".join(" and ".join(code(k) for k in keys) for keys in pairs) + ".")
     if notes:
         lines.extend(notes)
         lines.append("")
