@@ -2,7 +2,6 @@
 // contract says "the defaults are the report's"; limits are the contract's.
 #include "loader/field_table.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -930,9 +929,10 @@ const BlockSpec& optimize_block() {
     FieldSpec maximize = choice("maximize", objective_choices(),
                                 "The objective, maximised: final_mass, final_time, payload (the vehicle form, with "
                                 "vehicle.payload among the variables) or a goal key, at the end of `at`.");
+    // payload is offered to minimize too, so that binding can say why it is only maximised.
     FieldSpec minimize = choice("minimize", objective_choices(),
-                                "The objective, minimised: final_mass, final_time or a goal key, at the end of `at`.");
-    minimize.choices.erase(std::find(minimize.choices.begin(), minimize.choices.end(), "payload"));
+                                "The objective, minimised: final_mass, final_time or a goal key, at the end of `at` "
+                                "(payload is only maximised).");
     for (const auto& g : goals()) {
       maximize.choices.push_back(g.key);
       minimize.choices.push_back(g.key);

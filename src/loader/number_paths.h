@@ -1,5 +1,5 @@
 // Every number of a mission by its path, found through the field table: the one resolver behind
-// `--vary`, a target's `vary:` and (next) `optimize`, naming values exactly as the walker names
+// `--vary`, a target's `vary:` and `optimize.vary`, naming values exactly as the walker names
 // them for `--set` and in messages (burn1.tilt.amplitude, vehicle.first.isp, launch_site.latitude).
 // A path is resolved once to a route through the settings, so a sweep case or a trial writes its
 // value directly, with no text and no YAML per case.

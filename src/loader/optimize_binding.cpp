@@ -128,6 +128,11 @@ OptimizeObjective objective(const BlockReader& r, const MissionSettings& m, cons
                   "with a goal as the objective");
   }
   o.at_stage_index = m.stages.size() - 1;
+  if (o.kind == ObjectiveKind::payload && !o.maximize) {
+    fail_semantic(word, word.written + " minimised",
+                  "maximize: payload (the largest payload the vehicle carries), or minimize final_mass, final_time "
+                  "or a goal");
+  }
   if (o.kind == ObjectiveKind::payload && !m.vehicle) {
     fail_semantic(word, word.written + " without a vehicle block",
                   "a vehicle block (the vehicle form), with vehicle.payload among the variables; or another "

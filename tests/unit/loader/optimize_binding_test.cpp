@@ -126,6 +126,13 @@ TEST(OptimizeBinding, AGoalObjectiveDefaultsToTheLastStage) {
   EXPECT_EQ(o.objective.at_stage_index, 1u);
 }
 
+TEST(OptimizeBinding, ThePayloadIsOnlyMaximised) {
+  const std::string vehicle = testing::read_source_file("tests/fixtures/good/optimize-vehicle.yaml");
+  EXPECT_EQ(testing::error_of(testing::edited(vehicle, "maximize: payload", "minimize: payload")),
+            "m.yaml:42:13: optimize.minimize: found \"payload\" minimised, expected maximize: payload (the largest "
+            "payload the vehicle carries), or minimize final_mass, final_time or a goal");
+}
+
 TEST(OptimizeBinding, KindsFollowThePath) {
   // A start of another kind than its path's number, and a tolerance of another kind than its goal.
   EXPECT_NE(testing::error_of(testing::edited(planar(), "start: 10 s, min: 5 s", "start: 10 deg, min: 5 s"))
