@@ -31,3 +31,10 @@ if(NOT (ASCENT_SANITIZE OR ASCENT_FUZZ))
                    --instructions-only --check 0.8)
   set_tests_properties(bench.reference_ratio_instructions PROPERTIES TIMEOUT 300 LABELS bench)
 endif()
+
+# The optimiser's benchmark script runs and reports every shipped optimise mission as optimal (its
+# timings are reported, never asserted).
+add_test(NAME bench.optimize_smoke
+         COMMAND bash -c "bash scripts/bench/optimize.sh --build '${PROJECT_BINARY_DIR}' --repeat 1 > '${CMAKE_CURRENT_BINARY_DIR}/optimize.md' && grep -c '| optimal |' '${CMAKE_CURRENT_BINARY_DIR}/optimize.md' | grep -qx 2"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench.optimize_smoke PROPERTIES TIMEOUT 300 LABELS bench)
