@@ -64,10 +64,14 @@ std::string worst_constraint_text(const MissionSettings& mission, const Optimiza
   const char* unit = spec.form != OptimizeConstraint::Form::limit             ? si_unit(spec.goal)
                      : spec.limit == FlightLimit::max_dynamic_pressure ? "Pa"
                                                                        : "m/s^2";
-  const std::string space = *unit ? " " : "";
+  // In the units the text report prints (km, km/s), to 7 digits: a sentence, not data.
+  auto shown = [unit](double si) {
+    const ReportValue v = in_report_units(unit, si);
+    return *v.unit ? fmt::format("{:.7g} {}", v.value, v.unit) : fmt::format("{:.7g}", v.value);
+  };
   const std::string where = c.at.empty() ? c.goal : c.at + " " + c.goal;
-  return fmt::format("{} = {}{}{} is {}{}{} outside its constraint (tolerance {}{}{})", where, c.value, space, unit,
-                     c.violation, space, unit, c.tolerance, space, unit);
+  return fmt::format("{} = {} is {} outside its constraint (tolerance {})", where, shown(c.value), shown(c.violation),
+                     shown(c.tolerance));
 }
 
 const char* method_name(OptimizeMethod method) { return method == OptimizeMethod::ipopt ? "IPOPT" : "NLopt SLSQP"; }

@@ -79,6 +79,10 @@ case $row in
       --set 'targets.1.start=[-0.006, 3 m]' --set 'targets.1.tolerance=[1e-9, 1e-6 m]' ;;
   capability_not_bracketed)
     expect solve missions/vehicle/table6-payload-capability.yaml --set 'capability.bracket=[5000 lb, 8000 lb]' ;;
+  infeasible)
+    expect solve missions/vehicle/table6-optimal-payload.yaml --set 'optimize.constraints.1.altitude=2000 km' ;;
+  not_optimal)
+    expect solve missions/vehicle/table6-optimal-payload.yaml --set optimize.max_evaluations=120 ;;
   goal_missed)
     # A goal tolerance below the rounding of psi: the steps reach zero with the goal still missed.
     expect solve "$P1" --set 'targets.1.goal_tolerance=1e-18 rad' ;;

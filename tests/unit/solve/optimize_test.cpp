@@ -170,5 +170,45 @@ TEST(Optimize, TheScalingDoesNotDependOnTheVariablesRange) {
   EXPECT_NEAR(a.optimization->variables[0].value, b.optimization->variables[0].value, 0.05);
 }
 
+TEST(Optimize, IpoptFindsTheSameOptima) {
+  // method: ipopt on two of the problems above: the unconstrained apoapsis and the equality that
+  // the secant target solves. IPOPT's tol of 1e-9 bounds its scaled optimality error, not the
+  // objective's relative change, so the altitude is asserted to 1 cm (a flat maximum: about 0.3 s).
+  MissionSettings m = vacuum_mission();
+  const std::size_t coast2 = stage_named(m, "coast2");
+  OptimizeSettings o;
+  o.method = OptimizeMethod::ipopt;
+  o.objective = {true, ObjectiveKind::goal, GoalKind::altitude, coast2};
+  o.vary = {{"coast2.duration", 100.0, 1.0, 2000.0}};
+  m.optimize = o;
+  const Summary apsis = solve_mission(m);
+  ASSERT_TRUE(apsis.ok()) << apsis.reason;
+  EXPECT_NEAR(apsis.optimization->objective_value, apoapsis_altitude_m(m, apsis.stages[stage_named(m, "burn2")].end),
+              1e-2);
+
+  o.objective = {false, ObjectiveKind::final_time, GoalKind::mass, 0};
+  o.vary = {{"coast2.duration", 50.0, 1.0, 579.0}};
+  o.constraints = {goal_constraint(GoalKind::flight_path_angle, coast2, 0.1, 1e-9)};
+  m.optimize = o;
+  const Summary equal = solve_mission(m);
+  ASSERT_TRUE(equal.ok()) << equal.reason;
+  EXPECT_NEAR(equal.final->flight_path_angle_rad, 0.1, 1e-9);
+}
+
+TEST(Optimize, AStartThatDoesNotFlyFailsWithItsReason) {
+  // A coast of 2000 s after burn2's apoapsis comes back down: the flight, not the solver, fails.
+  MissionSettings m = vacuum_mission();
+  OptimizeSettings o;
+  o.objective = {true, ObjectiveKind::goal, GoalKind::altitude, stage_named(m, "coast2")};
+  o.vary = {{"coast2.duration", 5000.0, 1.0, 6000.0}};
+  m.optimize = o;
+  const Summary s = solve_mission(m);
+  EXPECT_EQ(s.termination, Termination::ground_impact);
+  EXPECT_NE(s.reason.find("the optimisation's start does not fly"), std::string::npos) << s.reason;
+  ASSERT_TRUE(s.optimization);
+  EXPECT_EQ(s.optimization->status, "failed");
+  EXPECT_EQ(s.optimization->evaluations, 1);
+}
+
 }  // namespace
 }  // namespace ascent
