@@ -3,6 +3,7 @@
 # progress line, the GNU parallel and Slurm recipes; and shellcheck over every shell script.
 # Arguments as for the CLI tests: the binary, the source tree, the project version.
 foreach(script sweep_matches_solve sweep_jobs_and_shards sweep_failures sweep_interrupt sweep_progress sweep_tilt_starts
+               sweep_optimises
                recipes)
   add_test(NAME sweep.${script}
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sweep/${script}.sh $<TARGET_FILE:ascent> ${PROJECT_SOURCE_DIR}
