@@ -147,13 +147,15 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   std::vector<StateRecord> stage_ends(stages.size());
   FlightEvents events;
   AngleOfAttackWatch fit_range;
+  // The warning is about the report's fits (Eq. (7)-(8)); a constant or tabulated model has none.
+  const bool fitted_aerodynamics = mission.environment.aerodynamics == AerodynamicsModel::rally6;
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
     const StateRecord point = state_record(plan, i, stage_time_s, time_s, x.state);
     stage_ends[i] = point;
     const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x);
     track_events(events, row, mission.stages[i].id);
     fit_range.observe(mission.stages[i].id, time_s, row.alpha_rad, row.dynamic_pressure_pa,
-                      row.drag_n != 0.0 || row.lift_n != 0.0);
+                      fitted_aerodynamics && (row.drag_n != 0.0 || row.lift_n != 0.0));
     if (observers.on_trajectory) observers.on_trajectory(row);
   };
   LossIntegrals losses;

@@ -7,6 +7,7 @@
 // tilt of C = -0.05 rad/s over 25 s from t = 10 s peaks at C td / 4 = -0.3125 rad = -17.9 deg at
 // t = 22.5 s, low and slow (q of several kPa): that must warn, in burn1, with its largest angle
 // between 10 deg and 17.9 deg (the mesh of 3 s steps need not hit the peak) and q above 1 kPa.
+// The same flight with constant or tabulated aerodynamics has no fits to leave: no warning.
 #include <gtest/gtest.h>
 
 #include "report_vehicle.h"
@@ -37,6 +38,16 @@ TEST(FitRangeWarnings, ASteepFirstBurnTiltWarns) {
   EXPECT_LT(warning.alpha_rad, -10.0 * 3.14159265358979323846 / 180.0);
   EXPECT_GE(warning.alpha_rad, -0.3125);
   EXPECT_GE(warning.dynamic_pressure_pa, 1000.0);
+}
+
+TEST(Regression, AngleOfAttackWarnedWithoutTheReportsFits) {
+  // The Delta III benchmark (constant C_D) warned of "the aerodynamic fits of Eq. (7)-(8)" at 23
+  // deg after lift-off: the warning is about the rally6 model's fits, which a constant model has not.
+  MissionSettings steep = report_mission(TiltSettings{-0.05, 10, 25}, std::nullopt);
+  steep.environment.aerodynamics = AerodynamicsModel::constant;
+  steep.environment.constant_aerodynamics.drag_coefficient = 0.5;
+  const Summary summary = solve_mission(steep);
+  EXPECT_TRUE(summary.angle_of_attack_warnings.empty());
 }
 
 }  // namespace
