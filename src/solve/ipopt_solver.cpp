@@ -4,6 +4,7 @@
 // A point that does not fly is an evaluation error, which IPOPT answers by cutting its step.
 #include <algorithm>
 #include <limits>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,14 @@ std::string status_words(ApplicationReturnStatus status) {
   }
 }
 
+// IPOPT 3.11 from Debian solves its linear systems with the sequential MUMPS, whose Fortran state
+// (and its dummy MPI) is process-global: two IPOPT solves at once, as a sweep's worker threads
+// run them, abort the process (MPI_ABORT, exit 0), crash or corrupt each other. One at a time.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 }  // namespace
 
 SolverEnd run_ipopt(ScaledProblem& problem, std::vector<double>& u, double tolerance) {
@@ -103,6 +112,7 @@ SolverEnd run_ipopt(ScaledProblem& problem, std::vector<double>& u, double toler
   std::vector<Number> lower(n, 0.0), upper(n, 1.0);
   std::vector<Number> g_lower(m, -std::numeric_limits<double>::infinity()), g_upper(m, 0.0);
   std::fill(g_lower.begin(), g_lower.begin() + equal, 0.0);
+  const std::lock_guard<std::mutex> one_at_a_time(ipopt_mutex());
   IpoptProblem nlp = CreateIpoptProblem(n, lower.data(), upper.data(), m, g_lower.data(), g_upper.data(), m * n, 0, 0,
                                         objective, constraints, objective_gradient, constraint_jacobian, no_hessian);
   AddIpoptStrOption(nlp, const_cast<char*>("hessian_approximation"), const_cast<char*>("limited-memory"));

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "loader/load_mission.h"
 #include "solve/optimize.h"
@@ -208,6 +210,32 @@ TEST(Optimize, AStartThatDoesNotFlyFailsWithItsReason) {
   ASSERT_TRUE(s.optimization);
   EXPECT_EQ(s.optimization->status, "failed");
   EXPECT_EQ(s.optimization->evaluations, 1);
+}
+
+
+// Review regressions.
+
+const std::string kTable6 = std::string(ASCENT_SOURCE_DIR) + "/missions/vehicle/table6-optimal-payload.yaml";
+
+TEST(Optimize, IpoptInParallelSweepThreadsDoesNotCrashMumps) {
+  // A sweep's workers each solve their case: IPOPT with Debian's sequential MUMPS has process-wide
+  // Fortran state, and two solves at once aborted the process (MPI_ABORT with exit 0, "Attempt to
+  // DEALLOCATE unallocated", SIGSEGV). Every thread must get the serial answer, bit for bit.
+  const MissionSettings m = load_mission_file(kTable6, {{"optimize.method", "ipopt"}});
+  const Summary serial = solve_mission(m);
+  ASSERT_TRUE(serial.ok()) << serial.reason;
+  std::vector<double> got(4 * 8, 0.0);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t k = 8 * t; k < 8 * (t + 1); ++k) {
+        const Summary s = solve_mission(m);
+        got[k] = s.ok() ? s.optimization->objective_value : -1.0;
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (double g : got) EXPECT_EQ(g, serial.optimization->objective_value);
 }
 
 }  // namespace
