@@ -37,13 +37,27 @@ double objective_kind_scale(const OptimizeObjective& o, const MissionSettings& m
   return 1.0;
 }
 
+// A bounded goal on a circle (raan, argument of perigee, longitude, heading) between a min and a
+// max: the value taken the way round nearer the window's middle, as an equality's residual is
+// wrapped, so that 284 deg against [-100 deg, -80 deg] is 4 deg above the max, not 364 deg. A
+// single bound on a circle is compared as written.
+double bounded_value(const OptimizeConstraint& c, double value) {
+  if (c.form != OptimizeConstraint::Form::bounded || !c.min || !c.max || !loader::goal_spec(c.goal).circular) {
+    return value;
+  }
+  const double middle = 0.5 * (*c.min + *c.max);
+  return middle + std::remainder(value - middle, 2.0 * M_PI);
+}
+
 }  // namespace
 
 double constraint_violation(const OptimizeConstraint& c, double value) {
   switch (c.form) {
     case OptimizeConstraint::Form::equal: return std::fabs(goal_residual(c.goal, value, c.value));
-    case OptimizeConstraint::Form::bounded:
-      return std::max({0.0, c.min ? *c.min - value : 0.0, c.max ? value - *c.max : 0.0});
+    case OptimizeConstraint::Form::bounded: {
+      const double v = bounded_value(c, value);
+      return std::max({0.0, c.min ? *c.min - v : 0.0, c.max ? v - *c.max : 0.0});
+    }
     case OptimizeConstraint::Form::limit: return std::max(0.0, value - c.value);
   }
   return 0.0;
@@ -144,7 +158,7 @@ void ScaledProblem::score(ScaledPoint& f) {
   }
   for (const Constraint& s : inequalities_) {
     const OptimizeConstraint& c = settings_.constraints[s.index];
-    const double value = values[s.index];
+    const double value = bounded_value(c, values[s.index]);
     const double excess = s.side == Constraint::Side::above_min                 ? *c.min - value
                           : c.form == OptimizeConstraint::Form::limit ? value - c.value
                                                                       : value - *c.max;

@@ -18,6 +18,7 @@
 
 #include "loader/load_mission.h"
 #include "solve/optimize.h"
+#include "solve/scaled_problem.h"
 #include "solve/solve_mission.h"
 
 namespace ascent {
@@ -236,6 +237,23 @@ TEST(Optimize, IpoptInParallelSweepThreadsDoesNotCrashMumps) {
   }
   for (std::thread& t : threads) t.join();
   for (double g : got) EXPECT_EQ(g, serial.optimization->objective_value);
+}
+
+TEST(Optimize, ABoundedCircularAngleIsMeasuredTheShortWayRound) {
+  // raan within [-100 deg, -80 deg], that is [260 deg, 280 deg]: 284 deg is 4 deg past the max
+  // (it was 364 deg), and 270 deg is inside (it was 350 deg out), as an equality's residual wraps.
+  constexpr double kDeg = M_PI / 180.0;
+  OptimizeConstraint c;
+  c.form = OptimizeConstraint::Form::bounded;
+  c.goal = GoalKind::raan;
+  c.min = -100.0 * kDeg;
+  c.max = -80.0 * kDeg;
+  EXPECT_NEAR(constraint_violation(c, 284.0 * kDeg), 4.0 * kDeg, 1e-12);
+  EXPECT_EQ(constraint_violation(c, 270.0 * kDeg), 0.0);
+  EXPECT_NEAR(constraint_violation(c, 250.0 * kDeg), 10.0 * kDeg, 1e-12);
+  // Not an angle on a circle: as written.
+  c.goal = GoalKind::inclination;
+  EXPECT_NEAR(constraint_violation(c, 284.0 * kDeg), 364.0 * kDeg, 1e-12);
 }
 
 }  // namespace
