@@ -224,7 +224,17 @@ std::optional<OptimizeSettings> bind_optimize(const BlockReader& root, const Mis
 
   if (const Checked* constraints = r.member("constraints")) {
     const BlockSpec& constraint_spec = *optimize_spec().field("constraints")->block;
-    for (const Checked& item : constraints->items) o.constraints.push_back(constraint(BlockReader(item, constraint_spec), m, stage_named));
+    std::size_t equalities = 0;
+    for (const Checked& item : constraints->items) {
+      o.constraints.push_back(constraint(BlockReader(item, constraint_spec), m, stage_named));
+      if (o.constraints.back().form != OptimizeConstraint::Form::equal || ++equalities <= o.vary.size()) continue;
+      // NLopt refuses more equalities than variables (and drops them all, silently); IPOPT stops
+      // at once: the block cannot be solved as written.
+      fail_semantic(item, fmt::format("{} equality constraints with {} variable{} to vary", equalities, o.vary.size(),
+                                      o.vary.size() == 1 ? "" : "s"),
+                    "at most as many equality constraints as optimize.vary has variables: vary more, or bound a "
+                    "goal ({min: ..., max: ...}) instead of fixing it");
+    }
   }
 
   o.method = value_named(optimize_method_choices(), r.text("method"));

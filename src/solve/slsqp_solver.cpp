@@ -80,13 +80,21 @@ nlopt_result solve(Context& c, std::vector<double>& u, nlopt_func f, double tole
   nlopt_set_lower_bounds(c.opt, lower.data());
   nlopt_set_upper_bounds(c.opt, upper.data());
   nlopt_set_min_objective(c.opt, f, &c);
+  // A constraint NLopt refuses (more equalities than variables) would otherwise be dropped
+  // silently, and the solver run without it.
+  nlopt_result added = NLOPT_SUCCESS;
   if (with_constraints && c.problem.equalities() > 0) {
     const std::vector<double> tol(c.problem.equalities(), 0.0);
-    nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), equalities, &c, tol.data());
+    added = nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), equalities, &c, tol.data());
   }
-  if (with_constraints && c.problem.inequalities() > 0) {
+  if (added >= 0 && with_constraints && c.problem.inequalities() > 0) {
     const std::vector<double> tol(c.problem.inequalities(), 0.0);
-    nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), inequalities, &c, tol.data());
+    added = nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), inequalities, &c, tol.data());
+  }
+  if (added < 0) {
+    nlopt_destroy(c.opt);
+    c.opt = nullptr;
+    return added;
   }
   nlopt_set_ftol_rel(c.opt, tolerance);
   double minimum = 0.0;

@@ -179,5 +179,20 @@ TEST(OptimizeBinding, AnOrbitGoalNeedsALaunchSiteInThePlanarModel) {
   EXPECT_NE(message.find("without a launch_site"), std::string::npos) << message;
 }
 
+
+TEST(OptimizeBinding, MoreEqualitiesThanVariablesIsRefused) {
+  // NLopt refused the third equality on two variables and dropped every equality, silently: the
+  // solve ran without them and ended "infeasible" after thousands of flights.
+  const std::string three = testing::edited(planar(), "{altitude: {min: 20 km}}",
+                                            "{altitude: 50 km, tolerance: 1 km}\n    - {at: burn1, speed: 2 km/s}");
+  const std::string message = testing::error_of(three);
+  EXPECT_NE(message.find("optimize.constraints.3: found 3 equality constraints with 2 variables to vary"),
+            std::string::npos)
+      << message;
+  // Two on two is solvable.
+  EXPECT_EQ(testing::error_of(testing::edited(planar(), "{altitude: {min: 20 km}}", "{altitude: 50 km, tolerance: 1 km}")),
+            "loaded");
+}
+
 }  // namespace
 }  // namespace ascent
