@@ -3,6 +3,7 @@
 // finite-difference Jacobians, and a limited-memory quasi-Newton Hessian (no second derivatives).
 // A point that does not fly is an evaluation error, which IPOPT answers by cutting its step.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <mutex>
 #include <string>
@@ -15,7 +16,16 @@
 namespace ascent {
 namespace {
 
-ScaledProblem& of(UserDataPtr data) { return *static_cast<ScaledProblem*>(data); }
+// One run: the problem, and the contract's stopping test on the objective (see keep_going).
+struct Run {
+  ScaledProblem& problem;
+  double tolerance;
+  double previous = std::numeric_limits<double>::quiet_NaN();  // the last iteration's objective
+  int calm = 0;          // consecutive feasible iterations whose objective moved by at most tolerance
+  bool settled = false;  // stopped by that test
+};
+
+ScaledProblem& of(UserDataPtr data) { return static_cast<Run*>(data)->problem; }
 
 // A callback's body: TRUE when it gave values, FALSE when the point did not fly or the solver
 // must stop (the intermediate callback then ends the run).
@@ -70,8 +80,23 @@ Bool no_hessian(Index, Number*, Bool, Number, Index, Number*, Bool, Index, Index
   return FALSE;  // never asked for: hessian_approximation is limited-memory
 }
 
-Bool keep_going(Index, Index, Number, Number, Number, Number, Number, Number, Number, Number, Index, UserDataPtr data) {
-  return of(data).stopped() ? FALSE : TRUE;
+// IPOPT's own tol bounds its scaled optimality error, which finite-difference gradients (noise of
+// about step^2) cannot bring to 1e-9: at an optimum it iterated on until the flight budget was
+// spent. The contract's tolerance is relative on the objective: the run settles once the iterate
+// (the point last flown with derivatives) meets every constraint within its tolerance and the
+// objective has moved by at most `tolerance` relative over three iterations.
+Bool keep_going(Index, Index, Number objective, Number, Number, Number, Number, Number, Number, Number, Index,
+                UserDataPtr data) {
+  Run& run = *static_cast<Run*>(data);
+  if (run.problem.stopped()) return FALSE;
+  const ScaledPoint& at = run.problem.last();
+  const bool calm = at.measure.flew() && at.feasible() && std::isfinite(run.previous) &&
+                    std::fabs(objective - run.previous) <= run.tolerance * std::fabs(objective);
+  run.calm = calm ? run.calm + 1 : 0;
+  run.previous = objective;
+  if (run.calm < 3) return TRUE;
+  run.settled = true;
+  return FALSE;
 }
 
 std::string status_words(ApplicationReturnStatus status) {
@@ -121,13 +146,15 @@ SolverEnd run_ipopt(ScaledProblem& problem, std::vector<double>& u, double toler
   AddIpoptNumOption(nlp, const_cast<char*>("tol"), tolerance);
   AddIpoptIntOption(nlp, const_cast<char*>("max_iter"), 100000);  // the flight budget stops it first
   SetIntermediateCallback(nlp, keep_going);
+  Run run{problem, tolerance};
   Number value = 0.0;
   std::vector<Number> g(m, 0.0);
   const ApplicationReturnStatus status =
-      IpoptSolve(nlp, u.data(), g.data(), &value, nullptr, nullptr, nullptr, &problem);
+      IpoptSolve(nlp, u.data(), g.data(), &value, nullptr, nullptr, nullptr, &run);
   FreeIpoptProblem(nlp);
-  const bool converged = status == Solve_Succeeded || status == Solved_To_Acceptable_Level;
-  return {converged && !problem.stopped(), status_words(status)};
+  const bool converged = status == Solve_Succeeded || status == Solved_To_Acceptable_Level || run.settled;
+  return {converged && !problem.stopped(),
+          run.settled ? "the objective settled within tolerance, every constraint met" : status_words(status)};
 }
 
 }  // namespace ascent

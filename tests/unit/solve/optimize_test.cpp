@@ -239,6 +239,22 @@ TEST(Optimize, IpoptInParallelSweepThreadsDoesNotCrashMumps) {
   for (double g : got) EXPECT_EQ(g, serial.optimization->objective_value);
 }
 
+TEST(Optimize, IpoptAtAnOptimumStopsOnTheObjectiveNotTheFlightBudget) {
+  // The Table 6 payload launched at 1.5 rad: IPOPT's tol (1e-9 on its scaled optimality error,
+  // out of reach of finite-difference gradients) kept it iterating at the optimum for 1764
+  // iterations until all 20000 flights were spent, and the solve failed (not_optimal) where SLSQP
+  // finds the optimum in about 200 flights. The contract's tolerance is relative on the objective.
+  const MissionSettings ipopt =
+      load_mission_file(kTable6, {{"optimize.method", "ipopt"}, {"launch_site.azimuth", "1.5"}});
+  const Summary s = solve_mission(ipopt);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_EQ(s.optimization->status, "optimal");
+  EXPECT_LT(s.optimization->evaluations, 1000);
+  const Summary slsqp = solve_mission(load_mission_file(kTable6, {{"launch_site.azimuth", "1.5"}}));
+  ASSERT_TRUE(slsqp.ok()) << slsqp.reason;
+  EXPECT_NEAR(s.optimization->objective_value, slsqp.optimization->objective_value, 1e-6 * slsqp.optimization->objective_value);
+}
+
 TEST(Optimize, ABoundedCircularAngleIsMeasuredTheShortWayRound) {
   // raan within [-100 deg, -80 deg], that is [260 deg, 280 deg]: 284 deg is 4 deg past the max
   // (it was 364 deg), and 270 deg is inside (it was 350 deg out), as an equality's residual wraps.
