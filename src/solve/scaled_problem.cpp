@@ -52,6 +52,9 @@ double bounded_value(const OptimizeConstraint& c, double value) {
 }  // namespace
 
 double constraint_violation(const OptimizeConstraint& c, double value) {
+  // A goal the flight does not define (NaN: the apogee of an escape, the heading of a vertical
+  // rise) meets no constraint; std::max would otherwise drop it and call the point feasible.
+  if (std::isnan(value)) return std::numeric_limits<double>::infinity();
   switch (c.form) {
     case OptimizeConstraint::Form::equal: return std::fabs(goal_residual(c.goal, value, c.value));
     case OptimizeConstraint::Form::bounded: {
@@ -150,11 +153,26 @@ void ScaledProblem::score(ScaledPoint& f) {
   }
   const double sign = settings_.objective.maximize ? -1.0 : 1.0;
   f.objective = sign * f.measure.objective / objective_scale_;
-  failed_objective_ = std::max(failed_objective_, f.objective + 1.0);
+  if (!std::isfinite(f.objective)) {
+    f.objective = failed_objective_;  // as a point that does not fly, so that a line search steps back
+  } else {
+    failed_objective_ = std::max(failed_objective_, f.objective + 1.0);
+  }
   const std::vector<double>& values = f.measure.constraint_values;
+  // A value that is not finite (NaN: a goal the flight does not define) is scored as a failed
+  // flight's, violated and larger than any flown, and does not raise that score itself: the solver
+  // never sees a NaN or an infinity.
+  auto push = [this](std::vector<double>& to, double scaled, bool equality) {
+    if (!std::isfinite(scaled)) {
+      to.push_back(!equality && scaled < 0.0 ? -failed_constraint_ : failed_constraint_);  // -inf: met
+      return;
+    }
+    to.push_back(scaled);
+    failed_constraint_ = std::max(failed_constraint_, 10.0 * ((equality ? std::fabs(scaled) : scaled) + 1.0));
+  };
   for (const Constraint& s : equalities_) {
     const OptimizeConstraint& c = settings_.constraints[s.index];
-    f.equal.push_back(goal_residual(c.goal, values[s.index], c.value) / scales_[s.index]);
+    push(f.equal, goal_residual(c.goal, values[s.index], c.value) / scales_[s.index], true);
   }
   for (const Constraint& s : inequalities_) {
     const OptimizeConstraint& c = settings_.constraints[s.index];
@@ -162,14 +180,12 @@ void ScaledProblem::score(ScaledPoint& f) {
     const double excess = s.side == Constraint::Side::above_min                 ? *c.min - value
                           : c.form == OptimizeConstraint::Form::limit ? value - c.value
                                                                       : value - *c.max;
-    f.inequal.push_back(excess / scales_[s.index]);
+    push(f.inequal, excess / scales_[s.index], false);
   }
   for (std::size_t i = 0; i < settings_.constraints.size(); ++i) {
     const OptimizeConstraint& c = settings_.constraints[i];
     f.worst_violation = std::max(f.worst_violation, constraint_violation(c, values[i]) / c.tolerance);
   }
-  for (double c : f.equal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (std::fabs(c) + 1.0));
-  for (double c : f.inequal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (c + 1.0));
   if (f.feasible()) {
     if (!best_feasible_ || f.objective < best_feasible_->objective) best_feasible_ = f;
   } else if (!least_infeasible_ || f.worst_violation < least_infeasible_->worst_violation) {

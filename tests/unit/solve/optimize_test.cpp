@@ -255,6 +255,48 @@ TEST(Optimize, IpoptAtAnOptimumStopsOnTheObjectiveNotTheFlightBudget) {
   EXPECT_NEAR(s.optimization->objective_value, slsqp.optimization->objective_value, 1e-6 * slsqp.optimization->objective_value);
 }
 
+TEST(Optimize, ANanGoalMeetsNoConstraint) {
+  // The apogee of an escape is NaN: std::max dropped it and the constraint read as met (violation
+  // 0, "met: yes"), so a diverged flight was reported as the best feasible point.
+  const double nan = std::nan("");
+  OptimizeConstraint c;
+  c.goal = GoalKind::apogee_altitude;
+  c.tolerance = 1.0;
+  c.form = OptimizeConstraint::Form::bounded;
+  c.max = 1.0e6;
+  EXPECT_FALSE(constraint_violation(c, nan) <= c.tolerance);
+  c.form = OptimizeConstraint::Form::equal;
+  c.value = 1.0e6;
+  EXPECT_FALSE(constraint_violation(c, nan) <= c.tolerance);
+  c.form = OptimizeConstraint::Form::limit;
+  EXPECT_FALSE(constraint_violation(c, nan) <= c.tolerance);
+
+  // The Table 6 vehicle asked for an apogee of at most 1000 km at 11.3 km/s or more: no orbit does
+  // both, and only escapes (NaN apogee) reach the speed. Infeasible, not a "feasible" escape.
+  MissionSettings m = load_mission_file(kTable6);
+  OptimizeConstraint apogee;
+  apogee.form = OptimizeConstraint::Form::bounded;
+  apogee.goal = GoalKind::apogee_altitude;
+  apogee.at_stage_index = m.stages.size() - 1;
+  apogee.max = 1.0e6;
+  apogee.tolerance = 1.0;
+  OptimizeConstraint speed = apogee;
+  speed.goal = GoalKind::inertial_speed;
+  speed.max.reset();
+  speed.min = 11300.0;
+  speed.tolerance = 1e-3;
+  m.optimize->constraints = {apogee, speed};
+  m.optimize->vary[0].start = m.optimize->vary[0].min;  // the lightest payload
+  m.optimize->vary[3].start = m.optimize->vary[3].min;  // the shortest coast
+  m.optimize->max_evaluations = 2000;
+  const Summary s = solve_mission(m);
+  ASSERT_TRUE(s.optimization);
+  EXPECT_EQ(s.termination, Termination::infeasible) << s.reason;
+  for (const OptimizationConstraint& k : s.optimization->constraints) {
+    if (std::isnan(k.value)) EXPECT_FALSE(k.met()) << k.goal;
+  }
+}
+
 TEST(Optimize, ABoundedCircularAngleIsMeasuredTheShortWayRound) {
   // raan within [-100 deg, -80 deg], that is [260 deg, 280 deg]: 284 deg is 4 deg past the max
   // (it was 364 deg), and 270 deg is inside (it was 350 deg out), as an equality's residual wraps.
