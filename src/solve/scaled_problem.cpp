@@ -37,13 +37,30 @@ double objective_kind_scale(const OptimizeObjective& o, const MissionSettings& m
   return 1.0;
 }
 
+// A bounded goal on a circle (raan, argument of perigee, longitude, heading) between a min and a
+// max: the value taken the way round nearer the window's middle, as an equality's residual is
+// wrapped, so that 284 deg against [-100 deg, -80 deg] is 4 deg above the max, not 364 deg. A
+// single bound on a circle is compared as written.
+double bounded_value(const OptimizeConstraint& c, double value) {
+  if (c.form != OptimizeConstraint::Form::bounded || !c.min || !c.max || !loader::goal_spec(c.goal).circular) {
+    return value;
+  }
+  const double middle = 0.5 * (*c.min + *c.max);
+  return middle + std::remainder(value - middle, 2.0 * M_PI);
+}
+
 }  // namespace
 
 double constraint_violation(const OptimizeConstraint& c, double value) {
+  // A goal the flight does not define (NaN: the apogee of an escape, the heading of a vertical
+  // rise) meets no constraint; std::max would otherwise drop it and call the point feasible.
+  if (std::isnan(value)) return std::numeric_limits<double>::infinity();
   switch (c.form) {
     case OptimizeConstraint::Form::equal: return std::fabs(goal_residual(c.goal, value, c.value));
-    case OptimizeConstraint::Form::bounded:
-      return std::max({0.0, c.min ? *c.min - value : 0.0, c.max ? value - *c.max : 0.0});
+    case OptimizeConstraint::Form::bounded: {
+      const double v = bounded_value(c, value);
+      return std::max({0.0, c.min ? *c.min - v : 0.0, c.max ? v - *c.max : 0.0});
+    }
     case OptimizeConstraint::Form::limit: return std::max(0.0, value - c.value);
   }
   return 0.0;
@@ -136,26 +153,39 @@ void ScaledProblem::score(ScaledPoint& f) {
   }
   const double sign = settings_.objective.maximize ? -1.0 : 1.0;
   f.objective = sign * f.measure.objective / objective_scale_;
-  failed_objective_ = std::max(failed_objective_, f.objective + 1.0);
+  if (!std::isfinite(f.objective)) {
+    f.objective = failed_objective_;  // as a point that does not fly, so that a line search steps back
+  } else {
+    failed_objective_ = std::max(failed_objective_, f.objective + 1.0);
+  }
   const std::vector<double>& values = f.measure.constraint_values;
+  // A value that is not finite (NaN: a goal the flight does not define) is scored as a failed
+  // flight's, violated and larger than any flown, and does not raise that score itself: the solver
+  // never sees a NaN or an infinity.
+  auto push = [this](std::vector<double>& to, double scaled, bool equality) {
+    if (!std::isfinite(scaled)) {
+      to.push_back(!equality && scaled < 0.0 ? -failed_constraint_ : failed_constraint_);  // -inf: met
+      return;
+    }
+    to.push_back(scaled);
+    failed_constraint_ = std::max(failed_constraint_, 10.0 * ((equality ? std::fabs(scaled) : scaled) + 1.0));
+  };
   for (const Constraint& s : equalities_) {
     const OptimizeConstraint& c = settings_.constraints[s.index];
-    f.equal.push_back(goal_residual(c.goal, values[s.index], c.value) / scales_[s.index]);
+    push(f.equal, goal_residual(c.goal, values[s.index], c.value) / scales_[s.index], true);
   }
   for (const Constraint& s : inequalities_) {
     const OptimizeConstraint& c = settings_.constraints[s.index];
-    const double value = values[s.index];
+    const double value = bounded_value(c, values[s.index]);
     const double excess = s.side == Constraint::Side::above_min                 ? *c.min - value
                           : c.form == OptimizeConstraint::Form::limit ? value - c.value
                                                                       : value - *c.max;
-    f.inequal.push_back(excess / scales_[s.index]);
+    push(f.inequal, excess / scales_[s.index], false);
   }
   for (std::size_t i = 0; i < settings_.constraints.size(); ++i) {
     const OptimizeConstraint& c = settings_.constraints[i];
     f.worst_violation = std::max(f.worst_violation, constraint_violation(c, values[i]) / c.tolerance);
   }
-  for (double c : f.equal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (std::fabs(c) + 1.0));
-  for (double c : f.inequal) failed_constraint_ = std::max(failed_constraint_, 10.0 * (c + 1.0));
   if (f.feasible()) {
     if (!best_feasible_ || f.objective < best_feasible_->objective) best_feasible_ = f;
   } else if (!least_infeasible_ || f.worst_violation < least_infeasible_->worst_violation) {

@@ -13,9 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "loader/load_mission.h"
 #include "solve/optimize.h"
+#include "solve/scaled_problem.h"
 #include "solve/solve_mission.h"
 
 namespace ascent {
@@ -208,6 +211,107 @@ TEST(Optimize, AStartThatDoesNotFlyFailsWithItsReason) {
   ASSERT_TRUE(s.optimization);
   EXPECT_EQ(s.optimization->status, "failed");
   EXPECT_EQ(s.optimization->evaluations, 1);
+}
+
+
+// Review regressions.
+
+const std::string kTable6 = std::string(ASCENT_SOURCE_DIR) + "/missions/vehicle/table6-optimal-payload.yaml";
+
+TEST(Optimize, IpoptInParallelSweepThreadsDoesNotCrashMumps) {
+  // A sweep's workers each solve their case: IPOPT with Debian's sequential MUMPS has process-wide
+  // Fortran state, and two solves at once aborted the process (MPI_ABORT with exit 0, "Attempt to
+  // DEALLOCATE unallocated", SIGSEGV). Every thread must get the serial answer, bit for bit.
+  const MissionSettings m = load_mission_file(kTable6, {{"optimize.method", "ipopt"}});
+  const Summary serial = solve_mission(m);
+  ASSERT_TRUE(serial.ok()) << serial.reason;
+  std::vector<double> got(4 * 8, 0.0);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t k = 8 * t; k < 8 * (t + 1); ++k) {
+        const Summary s = solve_mission(m);
+        got[k] = s.ok() ? s.optimization->objective_value : -1.0;
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (double g : got) EXPECT_EQ(g, serial.optimization->objective_value);
+}
+
+TEST(Optimize, IpoptAtAnOptimumStopsOnTheObjectiveNotTheFlightBudget) {
+  // The Table 6 payload launched at 1.5 rad: IPOPT's tol (1e-9 on its scaled optimality error,
+  // out of reach of finite-difference gradients) kept it iterating at the optimum for 1764
+  // iterations until all 20000 flights were spent, and the solve failed (not_optimal) where SLSQP
+  // finds the optimum in about 200 flights. The contract's tolerance is relative on the objective.
+  const MissionSettings ipopt =
+      load_mission_file(kTable6, {{"optimize.method", "ipopt"}, {"launch_site.azimuth", "1.5"}});
+  const Summary s = solve_mission(ipopt);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_EQ(s.optimization->status, "optimal");
+  EXPECT_LT(s.optimization->evaluations, 1000);
+  const Summary slsqp = solve_mission(load_mission_file(kTable6, {{"launch_site.azimuth", "1.5"}}));
+  ASSERT_TRUE(slsqp.ok()) << slsqp.reason;
+  EXPECT_NEAR(s.optimization->objective_value, slsqp.optimization->objective_value, 1e-6 * slsqp.optimization->objective_value);
+}
+
+TEST(Optimize, ANanGoalMeetsNoConstraint) {
+  // The apogee of an escape is NaN: std::max dropped it and the constraint read as met (violation
+  // 0, "met: yes"), so a diverged flight was reported as the best feasible point.
+  const double nan = std::nan("");
+  OptimizeConstraint c;
+  c.goal = GoalKind::apogee_altitude;
+  c.tolerance = 1.0;
+  c.form = OptimizeConstraint::Form::bounded;
+  c.max = 1.0e6;
+  EXPECT_FALSE(constraint_violation(c, nan) <= c.tolerance);
+  c.form = OptimizeConstraint::Form::equal;
+  c.value = 1.0e6;
+  EXPECT_FALSE(constraint_violation(c, nan) <= c.tolerance);
+  c.form = OptimizeConstraint::Form::limit;
+  EXPECT_FALSE(constraint_violation(c, nan) <= c.tolerance);
+
+  // The Table 6 vehicle asked for an apogee of at most 1000 km at 11.3 km/s or more: no orbit does
+  // both, and only escapes (NaN apogee) reach the speed. Infeasible, not a "feasible" escape.
+  MissionSettings m = load_mission_file(kTable6);
+  OptimizeConstraint apogee;
+  apogee.form = OptimizeConstraint::Form::bounded;
+  apogee.goal = GoalKind::apogee_altitude;
+  apogee.at_stage_index = m.stages.size() - 1;
+  apogee.max = 1.0e6;
+  apogee.tolerance = 1.0;
+  OptimizeConstraint speed = apogee;
+  speed.goal = GoalKind::inertial_speed;
+  speed.max.reset();
+  speed.min = 11300.0;
+  speed.tolerance = 1e-3;
+  m.optimize->constraints = {apogee, speed};
+  m.optimize->vary[0].start = m.optimize->vary[0].min;  // the lightest payload
+  m.optimize->vary[3].start = m.optimize->vary[3].min;  // the shortest coast
+  m.optimize->max_evaluations = 2000;
+  const Summary s = solve_mission(m);
+  ASSERT_TRUE(s.optimization);
+  EXPECT_EQ(s.termination, Termination::infeasible) << s.reason;
+  for (const OptimizationConstraint& k : s.optimization->constraints) {
+    if (std::isnan(k.value)) EXPECT_FALSE(k.met()) << k.goal;
+  }
+}
+
+TEST(Optimize, ABoundedCircularAngleIsMeasuredTheShortWayRound) {
+  // raan within [-100 deg, -80 deg], that is [260 deg, 280 deg]: 284 deg is 4 deg past the max
+  // (it was 364 deg), and 270 deg is inside (it was 350 deg out), as an equality's residual wraps.
+  constexpr double kDeg = M_PI / 180.0;
+  OptimizeConstraint c;
+  c.form = OptimizeConstraint::Form::bounded;
+  c.goal = GoalKind::raan;
+  c.min = -100.0 * kDeg;
+  c.max = -80.0 * kDeg;
+  EXPECT_NEAR(constraint_violation(c, 284.0 * kDeg), 4.0 * kDeg, 1e-12);
+  EXPECT_EQ(constraint_violation(c, 270.0 * kDeg), 0.0);
+  EXPECT_NEAR(constraint_violation(c, 250.0 * kDeg), 10.0 * kDeg, 1e-12);
+  // Not an angle on a circle: as written.
+  c.goal = GoalKind::inclination;
+  EXPECT_NEAR(constraint_violation(c, 284.0 * kDeg), 364.0 * kDeg, 1e-12);
 }
 
 }  // namespace
