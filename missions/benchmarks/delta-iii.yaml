@@ -10,7 +10,7 @@ description: >-
   and a heading table per stage of motion (23 values with phase4's duration), started from a plain
   guess: pitch falling in straight lines from 89 deg at lift-off to -15 deg at the end, heading due
   east throughout, phase4 burning 650 s. From there SLSQP first finds a feasible point (the guess
-  misses the apogee by 28000 km), then the optimum: about 7529.59 kg at t_f = 924.14 s.
+  misses the apogee by 28000 km), then the optimum: about 7529.594 kg at t_f = 924.144 s.
 
 flight:
   model: rotating_earth
@@ -114,10 +114,10 @@ optimize:
     - {at: phase4, raan: 269.8 deg, tolerance: 1e-4 deg}
     - {at: phase4, argument_of_perigee: 130.5 deg, tolerance: 1e-4 deg}
 
-# A regression guard (this program's optimum, 0.124 kg below Betts' 7529.712 kg), and the orbit.
+# A regression guard (this program's optimum, 0.118 kg below Betts' 7529.712 kg), and the orbit.
 expect:
   final:
-    mass: {value: 7529.587 kg, tolerance: 0.05 kg}
+    mass: {value: 7529.594 kg, tolerance: 0.05 kg}
     time: {value: 924.144 s, tolerance: 0.01 s}
   injection:
     semi_major_axis: {value: 24361.14 km, tolerance: 0.1 km}

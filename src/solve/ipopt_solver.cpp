@@ -1,121 +1,157 @@
-// IPOPT 3.11 (its C interface) on the scaled problem (solve/nlp_solvers.h): the variables bounded
-// on [0, 1], the equalities g = 0 and the inequalities g <= 0 as one constraint vector with dense
-// finite-difference Jacobians, and a limited-memory quasi-Newton Hessian (no second derivatives).
-// A point that does not fly is an evaluation error, which IPOPT answers by cutting its step.
-#include <algorithm>
+// IPOPT 3.11 (its C++ interface) on the scaled problem (solve/nlp_solvers.h): the variables
+// bounded on [0, 1], the equalities g = 0 and the inequalities g <= 0 as one constraint vector with
+// dense finite-difference Jacobians, and a limited-memory quasi-Newton Hessian (no second
+// derivatives). A point that does not fly is an evaluation error, which IPOPT answers by cutting
+// its step. The C++ interface rather than the C one: only it can skip IPOPT's options file, an
+// ipopt.opt in the user's working directory that would otherwise change the run and print IPOPT's
+// log on stdout, where the report or --format json goes.
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <string>
 #include <vector>
 
-#include <IpStdCInterface.h>
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
 
 #include "solve/nlp_solvers.h"
 
 namespace ascent {
 namespace {
 
-// One run: the problem, and the contract's stopping test on the objective (see keep_going).
-struct Run {
-  ScaledProblem& problem;
-  double tolerance;
-  double previous = std::numeric_limits<double>::quiet_NaN();  // the last iteration's objective
-  int calm = 0;          // consecutive feasible iterations whose objective moved by at most tolerance
-  bool settled = false;  // stopped by that test
+using Ipopt::Index;
+using Ipopt::Number;
+
+class ScaledTnlp : public Ipopt::TNLP {
+ public:
+  ScaledTnlp(ScaledProblem& problem, std::vector<double>& u, double tolerance)
+      : problem_(problem), u_(u), tolerance_(tolerance) {}
+
+  bool settled() const { return settled_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+    n = static_cast<Index>(u_.size());
+    m = static_cast<Index>(problem_.equalities() + problem_.inequalities());
+    nnz_jac_g = n * m;
+    nnz_h_lag = 0;
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    std::fill(x_l, x_l + n, 0.0);
+    std::fill(x_u, x_u + n, 1.0);
+    const Index equal = static_cast<Index>(problem_.equalities());
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = i < equal ? 0.0 : -std::numeric_limits<double>::infinity();
+      g_u[i] = 0.0;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    std::copy(u_.begin(), u_.begin() + n, x);
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& value) override {
+    return evaluated(x, n, false, [&](const ScaledPoint& p) { value = p.objective; });
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* gradient) override {
+    return evaluated(x, n, true, [&](const ScaledPoint&) {
+      std::copy(problem_.objective_gradient().begin(), problem_.objective_gradient().end(), gradient);
+    });
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index, Number* g) override {
+    return evaluated(x, n, false, [&](const ScaledPoint& p) {
+      std::copy(p.equal.begin(), p.equal.end(), g);
+      std::copy(p.inequal.begin(), p.inequal.end(), g + p.equal.size());
+    });
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* rows, Index* columns,
+                  Number* values) override {
+    if (values == nullptr) {  // the structure: dense, row by row
+      for (Index i = 0; i < m; ++i)
+        for (Index j = 0; j < n; ++j) {
+          rows[i * n + j] = i;
+          columns[i * n + j] = j;
+        }
+      return true;
+    }
+    return evaluated(x, n, true, [&](const ScaledPoint&) {
+      std::copy(problem_.equal_jacobian().begin(), problem_.equal_jacobian().end(), values);
+      std::copy(problem_.inequal_jacobian().begin(), problem_.inequal_jacobian().end(),
+                values + problem_.equal_jacobian().size());
+    });
+  }
+
+  // IPOPT's own tol bounds its scaled optimality error, which finite-difference gradients (noise
+  // of about step^2) cannot bring to 1e-9: at an optimum it iterated on until the flight budget
+  // was spent. The contract's tolerance is relative on the objective: the run settles once the
+  // iterate (the point last flown with derivatives) meets every constraint within its tolerance
+  // and the objective has moved by at most `tolerance` relative over three iterations.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number objective, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    if (problem_.stopped()) return false;
+    const ScaledPoint& at = problem_.last();
+    const bool calm = at.measure.flew() && at.feasible() && std::isfinite(previous_) &&
+                      std::fabs(objective - previous_) <= tolerance_ * std::fabs(objective);
+    calm_ = calm ? calm_ + 1 : 0;
+    previous_ = objective;
+    if (calm_ < 3) return true;
+    settled_ = true;
+    return false;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    u_.assign(x, x + n);
+  }
+
+ private:
+  // A callback's body: true when it gave values, false when the point did not fly or the solver
+  // must stop (the intermediate callback then ends the run).
+  template <class F>
+  bool evaluated(const Number* x, Index n, bool derivatives, F&& give) {
+    bool flew = false;
+    const bool going = problem_.guarded([&] {
+      const ScaledPoint& p = problem_.at(std::vector<double>(x, x + n), derivatives);
+      flew = p.measure.flew();
+      if (flew) give(p);
+    });
+    return going && flew;
+  }
+
+  ScaledProblem& problem_;
+  std::vector<double>& u_;
+  double tolerance_;
+  double previous_ = std::numeric_limits<double>::quiet_NaN();  // the last iteration's objective
+  int calm_ = 0;          // consecutive feasible iterations whose objective moved by at most tolerance
+  bool settled_ = false;  // stopped by that test
 };
 
-ScaledProblem& of(UserDataPtr data) { return static_cast<Run*>(data)->problem; }
-
-// A callback's body: TRUE when it gave values, FALSE when the point did not fly or the solver
-// must stop (the intermediate callback then ends the run).
-template <class F>
-Bool evaluated(ScaledProblem& problem, const Number* u, Index n, bool derivatives, F&& give) {
-  bool flew = false;
-  const bool going = problem.guarded([&] {
-    const ScaledPoint& p = problem.at(std::vector<double>(u, u + n), derivatives);
-    flew = p.measure.flew();
-    if (flew) give(p);
-  });
-  return going && flew ? TRUE : FALSE;
-}
-
-Bool objective(Index n, Number* u, Bool, Number* value, UserDataPtr data) {
-  return evaluated(of(data), u, n, false, [&](const ScaledPoint& p) { *value = p.objective; });
-}
-
-Bool objective_gradient(Index n, Number* u, Bool, Number* gradient, UserDataPtr data) {
-  ScaledProblem& problem = of(data);
-  return evaluated(problem, u, n, true, [&](const ScaledPoint&) {
-    std::copy(problem.objective_gradient().begin(), problem.objective_gradient().end(), gradient);
-  });
-}
-
-Bool constraints(Index n, Number* u, Bool, Index, Number* g, UserDataPtr data) {
-  return evaluated(of(data), u, n, false, [&](const ScaledPoint& p) {
-    std::copy(p.equal.begin(), p.equal.end(), g);
-    std::copy(p.inequal.begin(), p.inequal.end(), g + p.equal.size());
-  });
-}
-
-Bool constraint_jacobian(Index n, Number* u, Bool, Index m, Index, Index* rows, Index* columns, Number* values,
-                         UserDataPtr data) {
-  if (values == nullptr) {  // the structure: dense, row by row
-    for (Index i = 0; i < m; ++i)
-      for (Index j = 0; j < n; ++j) {
-        rows[i * n + j] = i;
-        columns[i * n + j] = j;
-      }
-    return TRUE;
-  }
-  ScaledProblem& problem = of(data);
-  return evaluated(problem, u, n, true, [&](const ScaledPoint&) {
-    std::copy(problem.equal_jacobian().begin(), problem.equal_jacobian().end(), values);
-    std::copy(problem.inequal_jacobian().begin(), problem.inequal_jacobian().end(),
-              values + problem.equal_jacobian().size());
-  });
-}
-
-Bool no_hessian(Index, Number*, Bool, Number, Index, Number*, Bool, Index, Index*, Index*, Number*, UserDataPtr) {
-  return FALSE;  // never asked for: hessian_approximation is limited-memory
-}
-
-// IPOPT's own tol bounds its scaled optimality error, which finite-difference gradients (noise of
-// about step^2) cannot bring to 1e-9: at an optimum it iterated on until the flight budget was
-// spent. The contract's tolerance is relative on the objective: the run settles once the iterate
-// (the point last flown with derivatives) meets every constraint within its tolerance and the
-// objective has moved by at most `tolerance` relative over three iterations.
-Bool keep_going(Index, Index, Number objective, Number, Number, Number, Number, Number, Number, Number, Index,
-                UserDataPtr data) {
-  Run& run = *static_cast<Run*>(data);
-  if (run.problem.stopped()) return FALSE;
-  const ScaledPoint& at = run.problem.last();
-  const bool calm = at.measure.flew() && at.feasible() && std::isfinite(run.previous) &&
-                    std::fabs(objective - run.previous) <= run.tolerance * std::fabs(objective);
-  run.calm = calm ? run.calm + 1 : 0;
-  run.previous = objective;
-  if (run.calm < 3) return TRUE;
-  run.settled = true;
-  return FALSE;
-}
-
-std::string status_words(ApplicationReturnStatus status) {
+std::string status_words(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Solve_Succeeded: return "Solve_Succeeded";
-    case Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Diverging_Iterates: return "Diverging_Iterates";
-    case User_Requested_Stop: return "User_Requested_Stop";
-    case Feasible_Point_Found: return "Feasible_Point_Found";
-    case Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Restoration_Failed: return "Restoration_Failed";
-    case Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Invalid_Option: return "Invalid_Option";
-    case Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
     default: return "IPOPT error " + std::to_string(static_cast<int>(status));
   }
 }
@@ -131,30 +167,19 @@ std::mutex& ipopt_mutex() {
 }  // namespace
 
 SolverEnd run_ipopt(ScaledProblem& problem, std::vector<double>& u, double tolerance) {
-  const Index n = static_cast<Index>(u.size());
-  const Index equal = static_cast<Index>(problem.equalities());
-  const Index m = equal + static_cast<Index>(problem.inequalities());
-  std::vector<Number> lower(n, 0.0), upper(n, 1.0);
-  std::vector<Number> g_lower(m, -std::numeric_limits<double>::infinity()), g_upper(m, 0.0);
-  std::fill(g_lower.begin(), g_lower.begin() + equal, 0.0);
   const std::lock_guard<std::mutex> one_at_a_time(ipopt_mutex());
-  IpoptProblem nlp = CreateIpoptProblem(n, lower.data(), upper.data(), m, g_lower.data(), g_upper.data(), m * n, 0, 0,
-                                        objective, constraints, objective_gradient, constraint_jacobian, no_hessian);
-  AddIpoptStrOption(nlp, const_cast<char*>("hessian_approximation"), const_cast<char*>("limited-memory"));
-  AddIpoptIntOption(nlp, const_cast<char*>("print_level"), 0);
-  AddIpoptStrOption(nlp, const_cast<char*>("sb"), const_cast<char*>("yes"));  // no banner on stdout
-  AddIpoptNumOption(nlp, const_cast<char*>("tol"), tolerance);
-  AddIpoptIntOption(nlp, const_cast<char*>("max_iter"), 100000);  // the flight budget stops it first
-  SetIntermediateCallback(nlp, keep_going);
-  Run run{problem, tolerance};
-  Number value = 0.0;
-  std::vector<Number> g(m, 0.0);
-  const ApplicationReturnStatus status =
-      IpoptSolve(nlp, u.data(), g.data(), &value, nullptr, nullptr, nullptr, &run);
-  FreeIpoptProblem(nlp);
-  const bool converged = status == Solve_Succeeded || status == Solved_To_Acceptable_Level || run.settled;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
+  app->Options()->SetNumericValue("tol", tolerance);
+  app->Options()->SetIntegerValue("max_iter", 100000);  // the flight budget stops it first
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) return {false, "IPOPT did not initialise"};  // "": no ipopt.opt
+  Ipopt::SmartPtr<ScaledTnlp> nlp = new ScaledTnlp(problem, u, tolerance);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level || nlp->settled();
   return {converged && !problem.stopped(),
-          run.settled ? "the objective settled within tolerance, every constraint met" : status_words(status)};
+          nlp->settled() ? "the objective settled within tolerance, every constraint met" : status_words(status)};
 }
 
 }  // namespace ascent

@@ -99,6 +99,7 @@ Summary solve_optimization(const MissionSettings& mission, const SolveObservers&
   // flown (not an optimum), else the least infeasible one.
   std::optional<ScaledPoint> last;
   if (!problem.budget_spent()) problem.guarded([&] { last = problem.at(u, false); });
+  problem.rethrow_held();
   std::string status, reason;
   Termination termination = Termination::ok;
   const ScaledPoint* reported = nullptr;
@@ -121,8 +122,8 @@ Summary solve_optimization(const MissionSettings& mission, const SolveObservers&
   }
   OptimizationResult result = result_at(mission, problem, *reported, status);
   if (termination == Termination::infeasible) {
-    reason = fmt::format("no feasible point found in {} flights ({}: {}); at the least infeasible one, {}",
-                         problem.flights(), method_name(settings.method),
+    reason = fmt::format("no feasible point found in {} flight{} ({}: {}); at the least infeasible one, {}",
+                         problem.flights(), problem.flights() == 1 ? "" : "s", method_name(settings.method),
                          problem.budget_spent() ? "max_evaluations" : end.words, worst_constraint_text(mission, result));
   }
 

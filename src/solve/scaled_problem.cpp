@@ -87,10 +87,21 @@ ScaledProblem::ScaledProblem(const MissionSettings& mission, const SolveObserver
   step_ = std::cbrt(std::max(noise, 1e-15));
 }
 
+std::vector<double> ScaledProblem::scaled_tolerances(const std::vector<Constraint>& constraints) const {
+  std::vector<double> out;
+  for (const Constraint& c : constraints) out.push_back(settings_.constraints[c.index].tolerance / scales_[c.index]);
+  return out;
+}
+
 std::vector<double> ScaledProblem::values_at(const std::vector<double>& u) const {
   std::vector<double> x(u.size());
   for (std::size_t j = 0; j < u.size(); ++j) {
     const OptimizeVariable& v = settings_.vary[j];
+    // The start as written, not through [0, 1] and back (10000 lb is not 4535.923700000001 kg).
+    if (j < start_u_.size() && u[j] == start_u_[j]) {
+      x[j] = v.start;
+      continue;
+    }
     x[j] = u[j] <= 0.0 ? v.min : u[j] >= 1.0 ? v.max : v.min + u[j] * (v.max - v.min);
   }
   return x;
@@ -106,13 +117,16 @@ std::vector<double> ScaledProblem::start() {
     const OptimizeVariable& v = settings_.vary[j];
     u[j] = (v.start - v.min) / (v.max - v.min);
   }
+  start_u_ = u;
   // The objective's scale: its size at the start, so that the solver's relative tolerance means
-  // what `tolerance` says; the kind's scale when the start does not fly or measures 0. The start
-  // is then scored again with it.
+  // what `tolerance` says; the kind's scale when the start does not fly. The start is then scored
+  // with it.
   ScaledPoint first = measured(u);
-  objective_scale_ = first.measure.flew() && std::fabs(first.measure.objective) > 0.0
-                         ? std::fabs(first.measure.objective)
-                         : objective_kind_scale(settings_.objective, mission_);
+  // A start near 0 (a goal objective) would blow the scale up: at least 1e-3 of the kind's.
+  const double kind = objective_kind_scale(settings_.objective, mission_);
+  objective_scale_ = first.measure.flew() && std::isfinite(first.measure.objective)
+                         ? std::max(std::fabs(first.measure.objective), 1e-3 * kind)
+                         : kind;
   score(first);
   cached_ = std::move(first);
   cached_has_derivatives_ = false;

@@ -48,6 +48,9 @@ class ScaledProblem {
   std::size_t variables() const { return settings_.vary.size(); }
   std::size_t equalities() const { return equalities_.size(); }
   std::size_t inequalities() const { return inequalities_.size(); }
+  // Each scaled constraint's tolerance (the mission's, over the constraint's scale), in order.
+  std::vector<double> equality_tolerances() const { return scaled_tolerances(equalities_); }
+  std::vector<double> inequality_tolerances() const { return scaled_tolerances(inequalities_); }
 
   // The start in [0, 1]^n, flown: the objective's scale is taken there.
   std::vector<double> start();
@@ -100,6 +103,7 @@ class ScaledProblem {
     enum class Side { equal, above_min, below_max } side = Side::equal;
   };
 
+  std::vector<double> scaled_tolerances(const std::vector<Constraint>& constraints) const;
   ScaledPoint fly(const std::vector<double>& u);       // measured, then scored
   ScaledPoint measured(const std::vector<double>& u);  // the flight, counted against the budget
   void score(ScaledPoint& f);                          // its scaled functions, and the best so far
@@ -111,6 +115,7 @@ class ScaledProblem {
   const SolveObservers& observers_;
   OptimizationPoint point_;
   std::vector<double> scales_;  // per mission constraint
+  std::vector<double> start_u_;  // the start in [0, 1]: flown at exactly the values written
   std::vector<Constraint> equalities_, inequalities_;
   double step_ = 1e-4;
   double objective_scale_ = 1.0;

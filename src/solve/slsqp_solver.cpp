@@ -1,5 +1,6 @@
 // NLopt's SLSQP on the scaled problem (solve/nlp_solvers.h).
 #include <algorithm>
+#include <cmath>
 
 #include <nlopt.h>
 
@@ -84,11 +85,11 @@ nlopt_result solve(Context& c, std::vector<double>& u, nlopt_func f, double tole
   // silently, and the solver run without it.
   nlopt_result added = NLOPT_SUCCESS;
   if (with_constraints && c.problem.equalities() > 0) {
-    const std::vector<double> tol(c.problem.equalities(), 0.0);
+    const std::vector<double> tol = c.problem.equality_tolerances();
     added = nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), equalities, &c, tol.data());
   }
   if (added >= 0 && with_constraints && c.problem.inequalities() > 0) {
-    const std::vector<double> tol(c.problem.inequalities(), 0.0);
+    const std::vector<double> tol = c.problem.inequality_tolerances();
     added = nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), inequalities, &c, tol.data());
   }
   if (added < 0) {
@@ -113,11 +114,23 @@ SolverEnd run_slsqp(ScaledProblem& problem, std::vector<double>& u, double toler
     if (problem.stopped()) return {false, "stopped"};
     if (problem.best_feasible()) u = problem.best_feasible()->u;  // the first feasible point
   }
-  const nlopt_result code = solve(c, u, objective, tolerance, true);
-  // ROUNDOFF_LIMITED: the finite differences' noise, not the problem, ended the progress.
-  const bool converged = code == NLOPT_SUCCESS || code == NLOPT_FTOL_REACHED || code == NLOPT_XTOL_REACHED ||
-                         code == NLOPT_ROUNDOFF_LIMITED;
-  return {converged && !problem.stopped(), nlopt_result_to_string(code)};
+  const auto converged = [](nlopt_result code) {
+    return code == NLOPT_SUCCESS || code == NLOPT_FTOL_REACHED || code == NLOPT_XTOL_REACHED;
+  };
+  nlopt_result code = solve(c, u, objective, tolerance, true);
+  // ROUNDOFF_LIMITED is NLopt's word both for the finite differences' noise ending the progress
+  // at an optimum and for a singular least-squares subproblem anywhere. Restarted once from where
+  // it stopped (a fresh quasi-Newton matrix), an optimum stays put: converged if the restart
+  // converges or moves the objective by no more than `tolerance`.
+  const auto objective_at = [&](double& value) { return problem.guarded([&] { value = problem.at(u, false).objective; }); };
+  double before = 0.0, after = 0.0;
+  if (code == NLOPT_ROUNDOFF_LIMITED && objective_at(before)) {
+    code = solve(c, u, objective, tolerance, true);
+    if (code == NLOPT_ROUNDOFF_LIMITED && objective_at(after) && std::fabs(after - before) <= tolerance * std::fabs(before)) {
+      return {true, "ROUNDOFF_LIMITED twice at the same objective"};
+    }
+  }
+  return {converged(code) && !problem.stopped(), nlopt_result_to_string(code)};
 }
 
 }  // namespace ascent

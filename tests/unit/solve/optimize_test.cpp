@@ -13,6 +13,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
 #include <thread>
 #include <vector>
 
@@ -293,7 +298,9 @@ TEST(Optimize, ANanGoalMeetsNoConstraint) {
   ASSERT_TRUE(s.optimization);
   EXPECT_EQ(s.termination, Termination::infeasible) << s.reason;
   for (const OptimizationConstraint& k : s.optimization->constraints) {
-    if (std::isnan(k.value)) EXPECT_FALSE(k.met()) << k.goal;
+    if (std::isnan(k.value)) {
+      EXPECT_FALSE(k.met()) << k.goal;
+    }
   }
 }
 
@@ -312,6 +319,30 @@ TEST(Optimize, ABoundedCircularAngleIsMeasuredTheShortWayRound) {
   // Not an angle on a circle: as written.
   c.goal = GoalKind::inclination;
   EXPECT_NEAR(constraint_violation(c, 284.0 * kDeg), 364.0 * kDeg, 1e-12);
+}
+
+TEST(Regression, IpoptReadAnOptionsFileFromTheWorkingDirectory) {
+  // IPOPT's C interface read ./ipopt.opt: a user's file there changed the run (max_iter 2 made
+  // this solve infeasible) and its print_level put IPOPT's log on stdout, where --format json goes.
+  namespace fs = std::filesystem;
+  const fs::path before = fs::current_path();
+  const fs::path folder = fs::temp_directory_path() / ("ascent-ipopt-opt-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  std::ofstream(folder / "ipopt.opt") << "max_iter 2\nprint_level 5\n";
+  fs::current_path(folder);
+  MissionSettings m = vacuum_mission();
+  OptimizeSettings o;
+  o.method = OptimizeMethod::ipopt;
+  o.objective = {true, ObjectiveKind::goal, GoalKind::altitude, stage_named(m, "coast2")};
+  o.vary = {{"coast2.duration", 100.0, 1.0, 2000.0}};
+  m.optimize = o;
+  ::testing::internal::CaptureStdout();
+  const Summary s = solve_mission(m);
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  fs::current_path(before);
+  fs::remove_all(folder);
+  EXPECT_TRUE(s.ok()) << s.reason;
+  EXPECT_EQ(printed, "");
 }
 
 }  // namespace
