@@ -54,7 +54,9 @@ const char* bound_text(const OptimizationVariable& v) {
 const char* point_words(const std::string& status) {
   if (status == "optimal") return "";
   if (status == "infeasible") return "; the least infeasible point found";
-  return "; the point it stopped at";
+  // max_evaluations, or the solver's own failure: solve/optimize.cpp reports the best feasible
+  // point flown (a start that does not fly is a failed flight, reported as one).
+  return "; the best feasible point found";
 }
 
 }  // namespace
