@@ -68,9 +68,9 @@ expect_err_contains high "the bracket's upper payload 2267.96 kg still reaches t
 run reversed "$ASCENT" solve "$CAPABILITY" --out "$SCRATCH/reversed" --set 'capability.bracket=[5000 lb, 1000 lb]'
 expect_status reversed 2
 
-# ascent check runs both missions' expect blocks.
+# ascent check runs every vehicle mission's expect block.
 run check "$ASCENT" check "$SOURCE_DIR/missions/vehicle"
 expect_status check 0
-expect_out_contains check "2 passed, 0 failed"
+expect_out_contains check "4 passed, 0 failed"
 
 finish
