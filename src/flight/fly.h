@@ -7,7 +7,9 @@
 #pragma once
 
 #include <cstddef>
+#include <type_traits>
 
+#include "flight/flight_derivative.h"
 #include "flight/flight_model.h"
 #include "flight/flight_outcome.h"
 #include "flight/flight_plan.h"
@@ -28,8 +30,12 @@ template <class X, class Observer>
 FlightOutcome fly_stages(const FlightPlan& plan, std::size_t first, std::size_t last, const X& start,
                          Observer&& observe, X* end = nullptr) {
   if (fails_to_lift_off(plan, first, start)) return no_lift_off(plan, first, start);
-  if (plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events)
-    return fly_on_mesh(plan, first, last, start, observe, end);
+  if (plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events) {
+    if constexpr (std::is_same_v<X, State>) {
+      if (flies_report_models(plan)) return fly_on_mesh(plan, first, last, start, observe, end, Rally6PlanarDerivative{});
+    }
+    return fly_on_mesh(plan, first, last, start, observe, end, PlanDerivative{});
+  }
   return fly_with_events(plan, first, last, start, observe, end);
 }
 

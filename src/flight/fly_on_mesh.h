@@ -19,9 +19,10 @@ namespace ascent {
 // (its time or altitude reached): on this mesh its time is rounded up to a mesh point, which is
 // what the report's fixed mesh can do; split_at_events or dopri5 place it exactly. The apex of a
 // vertical flight and ground impact are located within their step (flight/mesh_landing.h).
-template <class X, class Observer>
+// `derivative(plan, stage model, t, x)` is the right-hand side (flight/flight_derivative.h).
+template <class X, class Observer, class Derivative>
 FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t last, const X& start,
-                          Observer&& observe, X* end) {
+                          Observer&& observe, X* end, const Derivative& derivative) {
   FlightOutcome outcome;
   X x = start;
   std::size_t evaluations = 0;
@@ -43,7 +44,7 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
 
     auto rhs = [&](double t, const X& s) {
       ++evaluations;
-      return flight_derivative(plan, stage.model, t, s);
+      return derivative(plan, stage.model, t, s);
     };
     for (int j = 0; j < stage.intervals; ++j) {
       const double t = j * h;

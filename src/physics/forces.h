@@ -2,9 +2,13 @@
 // MASS and FORCES together, as a pure function of the stage, the environment, time and state.
 #pragma once
 
+#include <cmath>
 #include <limits>
 
+#include "physics/atmosphere_profile.h"
+#include "physics/propulsion.h"
 #include "physics/state.h"
+#include "physics/tilt.h"
 #include "settings/mission_settings.h"
 
 namespace ascent {
@@ -49,5 +53,45 @@ struct ForceSample {
 
 ForceSample evaluate_forces(const StageModel& stage, const EnvironmentSettings& environment, double stage_time_s,
                             const State& state);
+
+// evaluate_forces with the atmosphere and the aerodynamics given as callables: air(altitude_m)
+// -> AtmosphereSample, aero(mach) -> AeroCoefficients (physics/aerodynamics.h). evaluate_forces
+// is this with the environment's models dispatched at every call; a flight loop whose models are
+// known before it starts (flight/flight_derivative.h) passes them directly, so the whole
+// right-hand side inlines into its RK4 stages: the same arithmetic, in the same order.
+template <class Air, class Aero>
+inline ForceSample forces_with_models(const StageModel& stage, const EnvironmentSettings& environment,
+                                      double stage_time_s, const State& state, Air&& air_at, Aero&& aero_at) {
+  ForceSample f;
+  f.mass_kg = mass_kg(stage.initial_mass_kg, stage.mass_flow_kg_s, stage_time_s);
+  f.alpha_rad = stage.has_tilt ? tilt_alpha_rad(stage.tilt, stage_time_s) : 0.0;
+  const double v = state.speed_m_s;
+
+  if (v == 0.0) {
+    // Launch branch: no call to DEN or FORCES, sea-level thrust, no aerodynamic force (or, for
+    // the converging integrators, the thrust's limit as v -> 0+: see StageModel).
+    f.launch_branch = true;
+    const AtmosphereSample air = air_at(state.altitude_m);
+    f.thrust_n = stage.listing_launch_thrust
+                     ? launch_thrust_n(stage.vacuum_thrust_n, stage.thrust_ratio)
+                     : thrust_n(stage.vacuum_thrust_n, stage.thrust_ratio, air.pressure_pa, environment.sea_level_pressure_pa);
+    f.mach = air.density_kg_m3 > 0.0 ? 0.0 : std::nan("");
+    return f;
+  }
+
+  const AtmosphereSample air = air_at(state.altitude_m);
+  f.thrust_n = thrust_n(stage.vacuum_thrust_n, stage.thrust_ratio, air.pressure_pa, environment.sea_level_pressure_pa);
+  if (!(air.density_kg_m3 > 0.0)) {
+    f.mach = std::nan("");  // FORCES skips the coefficients where rho = 0
+    return f;
+  }
+  f.mach = v / air.speed_of_sound_m_s;
+  f.dynamic_pressure_pa = air.density_kg_m3 * v * v / 2.0;
+  const auto c = aero_at(f.mach);
+  const double q_s = f.dynamic_pressure_pa * stage.reference_area_m2;
+  f.drag_n = (c.zero_lift_drag + c.induced_drag * f.alpha_rad * f.alpha_rad) * q_s;
+  f.lift_per_sin_alpha_n = c.lift_slope_per_rad * q_s;
+  return f;
+}
 
 }  // namespace ascent
