@@ -10,6 +10,12 @@
 
 namespace ascent {
 
+// sin(x) without the call where x is zero: sin(+-0) is +-0 exactly (C's Annex F, which glibc
+// follows), and x itself is that zero, sign included, so the bits are the same. Eq. (17)'s
+// sin(alpha) is 0 wherever no tilt acts, in 88 % of Run 1's right-hand sides, and the libm call is
+// a quarter of what a right-hand side costs.
+inline double sin_or_zero(double x) { return x == 0.0 ? x : std::sin(x); }
+
 // d/dt of the state, given the forces already evaluated at this instant. Inline, as the
 // integrators' loops call it: four times per RK4 step.
 inline State state_derivative(const EnvironmentSettings& environment, const State& state, const ForceSample& forces) {
@@ -31,7 +37,7 @@ inline State state_derivative(const EnvironmentSettings& environment, const Stat
   const double cos_psi = psi == -M_PI / 2.0 ? 0.0 : std::sin(M_PI / 2.0 - psi);
   // Eq. (17), PSINCR.
   d.flight_path_angle_rad = -(gravity / v - v / r) * cos_psi +
-                            (forces.thrust_n + forces.lift_per_sin_alpha_n) * std::sin(alpha) / (forces.mass_kg * v);
+                            (forces.thrust_n + forces.lift_per_sin_alpha_n) * sin_or_zero(alpha) / (forces.mass_kg * v);
   d.altitude_m = v * std::sin(psi);                            // Eq. (19), ALT
   d.range_m = v * cos_psi * environment.earth_radius_m / r;  // Eq. (20), GRRG
   return d;
