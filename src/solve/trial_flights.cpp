@@ -21,6 +21,16 @@ bool keeps_end_altitudes(const MissionSettings& mission) {
   return false;
 }
 
+// What a trial's observer keeps at a stage's end, out of line: the flight loop calls the observer
+// at every step, and with only the observer's one test left it inlines the test instead of making
+// 490 calls a flight.
+template <class X>
+[[gnu::noinline]] void keep_stage_end(const FlightPlan& plan, std::size_t i, double time_s, const X& x,
+                                      std::vector<double>& end_altitudes_m, std::vector<StateRecord>* stage_ends) {
+  if (!end_altitudes_m.empty()) end_altitudes_m[i] = flight_view(plan, x).altitude_m;
+  if (stage_ends != nullptr) (*stage_ends)[i] = state_record(plan, i, plan.stages[i].duration_s, time_s, x);
+}
+
 }  // namespace
 
 StateRecord state_record(const FlightPlan& plan, std::size_t stage_index, double stage_time_s, double time_s,
@@ -66,10 +76,9 @@ FlightOutcome TrialFlights::fly(const std::vector<StageSettings>& stages, std::s
   if (!from_launch && end_altitudes_m_.empty()) return fly_model(plan_, first, last, start, NoFlightObserver{});
   // Only a stage's end is kept: every flight loop shows it last, at exactly the stage's duration
   // (the rows before it would be written and overwritten, 70 a flight on the report's mesh).
+  std::vector<StateRecord>* stage_ends = from_launch ? &stage_ends_ : nullptr;
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
-    if (stage_time_s != plan_.stages[i].duration_s) return;
-    if (!end_altitudes_m_.empty()) end_altitudes_m_[i] = flight_view(plan_, x).altitude_m;
-    if (from_launch) stage_ends_[i] = state_record(plan_, i, stage_time_s, time_s, x);
+    if (stage_time_s == plan_.stages[i].duration_s) keep_stage_end(plan_, i, time_s, x, end_altitudes_m_, stage_ends);
   };
   const FlightOutcome outcome = fly_model(plan_, first, last, start, observe);
   if (from_launch && outcome.termination == Termination::ok) stage_ends_of_ = plan_.stages;  // no allocation after the first
