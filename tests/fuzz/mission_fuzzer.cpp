@@ -26,8 +26,9 @@
 // has accepted the mission, every stage flies at most kMaxIntervals RK4 steps (the contract
 // allows 10^6) and the solve stops after kMaxTrials trial flights (the CLI's interrupt path: an
 // observer throws); sweep cases, which the fuzzer cannot interrupt per trial, get at most
-// kMaxSweepIterations secant updates. All this changes only how long a flight is computed, never
-// what is checked.
+// kMaxSweepIterations secant updates; an optimisation flies at most kMaxOptimizationFlights
+// (its max_evaluations, which ends it as not_optimal or infeasible: it reports no trials to stop).
+// All this changes only how long a flight is computed, never what is checked.
 #include <algorithm>
 #include <atomic>
 #include <charconv>
@@ -61,6 +62,13 @@ namespace {
 constexpr int kMaxIntervals = 24;
 constexpr std::size_t kMaxTrials = 24;
 constexpr int kMaxSweepIterations = 4;
+constexpr int kMaxOptimizationFlights = 30;
+
+// Every stage at most kMaxIntervals RK4 steps, an optimisation at most kMaxOptimizationFlights.
+void shorten(ascent::MissionSettings& mission) {
+  for (ascent::StageSettings& stage : mission.stages) stage.intervals = std::min(stage.intervals, kMaxIntervals);
+  if (mission.optimize) mission.optimize->max_evaluations = std::min(mission.optimize->max_evaluations, kMaxOptimizationFlights);
+}
 const std::string kMissionName = "m.yaml";
 
 [[noreturn]] void finding(const std::string& what, const std::string& detail) {
@@ -185,7 +193,7 @@ void check_json(const std::string& json) {
 }
 
 void solve_briefly(ascent::MissionSettings mission) {
-  for (ascent::StageSettings& stage : mission.stages) stage.intervals = std::min(stage.intervals, kMaxIntervals);
+  shorten(mission);
   std::size_t trials = 0;
   std::string csv;
   ascent::SolveObservers observers;
@@ -236,7 +244,7 @@ void check_shards(std::uint64_t case_count) {
 
 void sweep_briefly(ascent::MissionSettings mission, const FuzzInput& input) {
   using namespace ascent::sweep;
-  for (ascent::StageSettings& stage : mission.stages) stage.intervals = std::min(stage.intervals, kMaxIntervals);
+  shorten(mission);
   for (ascent::TargetSettings& target : mission.targets) {
     target.max_iterations = std::min(target.max_iterations, kMaxSweepIterations);
   }
