@@ -40,4 +40,6 @@ run apogee "$ascent" apogee
 awk -F'|' 'BEGIN { OFS = "|" } /^\|/ && NF > 9 { $9 = " " } { print }' "$out/study.full" >"$out/study.stdout"; rm -f "$out/study.full"
 # Solve writes no timestamps, but a summary names the folder it wrote: make those relative.
 grep -rl "$out" "$out" 2>/dev/null | xargs -r sed -i "s#$out#OUT#g"
+# An optimisation's closing line on stderr reports its wall-clock time per flight: blank the figure.
+grep -rl "ms per flight" "$out" 2>/dev/null | xargs -r sed -i -E "s#[0-9.e+-]+ ms per flight#N ms per flight#g"
 echo "snapshot of $(find "$out" -type f | wc -l) files in $out"
