@@ -13,7 +13,7 @@ the output folder holding one. Give the launch azimuths as a range to draw the w
 
   ascent solve missions/rally6/fig7-two-goals.yaml --out out/fig8 \\
       --set 'launch_site.azimuth={from: 0 deg, to: 360 deg, step: 1 deg}'
-  scripts/figures/fig8_fig9.py out/fig8 --out out/fig8/fig
+  scripts/figures/fig8_fig9.py out/fig8 --out out/fig8-images/fig
 
 Launch azimuths whose orbit is suborbital (perigee below the surface) are shaded dark; those
 whose perigee lies below --perigee-altitude (default 185.2 km = 100 nmi: the injection point has

@@ -7,6 +7,8 @@
 # docs.readme_outputs_fig7  the same for fig7.py's output, the one that needs matplotlib.
 # docs.readme               first screen, sections, links and images, the example mission solves and checks.
 # docs.images               scripts/docs/make_images.sh draws every image the README embeds, each small.
+# docs.readme_commands      every command block marked `<!-- run -->` in README.md and docs/*.md runs, twice.
+# docs.readme_claims        excerpts quote their files; the runtime packages are those the binary links.
 # docs.output_keys          every summary.json key and output column the shipped missions and the runs
 #                           listed in tests/docs/check_output_keys.py emit is named in the README's Outputs.
 #
@@ -30,8 +32,14 @@ add_test(NAME docs.readme
 add_test(NAME docs.output_keys
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_output_keys.py
           --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
+add_test(NAME docs.readme_commands
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/run_readme_commands.py
+          --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
+add_test(NAME docs.readme_claims
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_readme_claims.py
+          --root ${PROJECT_SOURCE_DIR} --ascent $<TARGET_FILE:ascent>)
 add_test(NAME docs.images
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/run_make_images.sh
           $<TARGET_FILE:ascent> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs/images)
 set_tests_properties(docs.mission_format docs.mission_format_tool docs.readme_outputs docs.readme_outputs_fig7
-  docs.readme docs.output_keys docs.images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS docs)
+  docs.readme docs.readme_commands docs.readme_claims docs.output_keys docs.images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS docs)
