@@ -383,10 +383,21 @@ const BlockSpec& vehicle_stage_block() {
                 .required()
                 .bounded(Bound::positive)
                 .binds<&VehicleStageSettings::vacuum_thrust_n>(),
-            quantity("thrust_ratio", Kind::dimensionless, "Vacuum over sea-level thrust, x of Eq. (5).")
-                .defaults_to(1.0)
+            quantity("thrust_ratio", Kind::dimensionless,
+                     "Vacuum over sea-level thrust, x of Eq. (5). At most one of thrust_ratio, isp_sea_level and "
+                     "thrust_sea_level gives the sea-level performance.")
+                .defaults_by("1 (no loss at sea level), unless isp_sea_level or thrust_sea_level gives it")
                 .bounded(Bound::positive)
                 .binds<&VehicleStageSettings::thrust_ratio>(),
+            quantity("isp_sea_level", Kind::time,
+                     "The specific impulse at sea level, instead of thrust_ratio: x = isp / isp_sea_level (the mass "
+                     "flow is the same at every altitude, so the thrusts are in the ratio of the two).")
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::isp_sea_level_s>(),
+            quantity("thrust_sea_level", Kind::force,
+                     "The thrust at sea level, instead of thrust_ratio: x = vacuum_thrust / thrust_sea_level.")
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::thrust_sea_level_n>(),
             quantity("diameter", Kind::length,
                      "Reference diameter while this is the lowest stage attached (and, for the top stage, of the "
                      "payload alone).")
@@ -400,7 +411,11 @@ const BlockSpec& vehicle_stage_block() {
                 .bounded(Bound::non_negative)
                 .binds<&VehicleStageSettings::jettison_mass_kg>(),
         },
-        {"isp", "mass_flow"}, {}, "id"};
+        {"isp", "mass_flow"}, {}, "id",
+        {{"thrust_ratio", "isp_sea_level"}, {"thrust_ratio", "thrust_sea_level"},
+         {"isp_sea_level", "thrust_sea_level"}},
+        {},
+        "each gives the sea-level performance, x of Eq. (5), and a stage has one"};
   }();
   return spec;
 }

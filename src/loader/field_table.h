@@ -159,6 +159,8 @@ struct BlockSpec {
   std::vector<std::pair<std::string_view, std::string_view>> never_together = {};
   // Appended to the message of an unknown key, where a slip has a likelier cause than a typo.
   std::string_view unknown_key_hint = {};
+  // Why a never_together pair excludes itself, in the message that refuses it.
+  std::string_view never_together_why = "each solves for the mission's values its own way";
 
   const FieldSpec* field(std::string_view key) const;
   bool has_required_field() const;

@@ -62,6 +62,18 @@ void check_vehicle_values(const VehicleSettings& v, const BlockReader& vr, const
     const VehicleStageSettings& s = v.stages[k];
     const BlockReader& r = stages[k];
     require_bounds(r, vehicle_stage_spec(), &s);
+    if (s.isp_sea_level_s && *s.isp_sea_level_s > vehicle_vacuum_isp_s(s)) {
+      fail_key(r, "isp_sea_level",
+               r.member("isp_sea_level")->written + " (above the vacuum isp, " +
+                   amount(vehicle_vacuum_isp_s(s), Kind::time) + ")",
+               "a sea-level isp of at most the vacuum isp: the back pressure of the air can only lower it");
+    }
+    if (s.thrust_sea_level_n && *s.thrust_sea_level_n > s.vacuum_thrust_n) {
+      fail_key(r, "thrust_sea_level",
+               r.member("thrust_sea_level")->written + " (above the vacuum_thrust, " +
+                   amount(s.vacuum_thrust_n, Kind::force) + ")",
+               "a sea-level thrust of at most the vacuum thrust: the back pressure of the air can only lower it");
+    }
     if (s.propellant_mass_kg > s.stage_mass_kg) {
       fail_key(r, "propellant_mass",
                r.member("propellant_mass")->written + " (more than the stage_mass, " + amount(s.stage_mass_kg, Kind::mass) + ")",

@@ -242,7 +242,7 @@ class Walker {
       if (at(second) < at(first)) std::swap(first, second);
       const auto key = [&](const Checked* c) { return c->path.substr(c->path.rfind('.') + 1); };
       fail(kShape, second->key_place, second->path, "both " + key(first) + " and " + key(second),
-           fmt::format("{} or {}, not both: each solves for the mission's values its own way", a, b));
+           fmt::format("{} or {}, not both: {}", a, b, spec.never_together_why));
     }
     bool any = spec.at_least_one_of.empty();
     for (auto key : spec.at_least_one_of) any = any || out.member(key) != nullptr;

@@ -19,7 +19,10 @@ struct VehicleStageSettings {
   std::optional<double> specific_impulse_s;  // vacuum I_sp; exactly one of it and mass_flow_kg_s is set
   std::optional<double> mass_flow_kg_s;      // given directly instead of I_sp
   double vacuum_thrust_n = 0.0;     // T_vac
-  double thrust_ratio = 1.0;        // x of Eq. (5): vacuum over sea-level thrust
+  // The sea-level performance, at most one of three ways (none: x = 1, no loss at sea level):
+  std::optional<double> thrust_ratio;       // x of Eq. (5): vacuum over sea-level thrust
+  std::optional<double> isp_sea_level_s;    // x = isp / isp_sea_level, the mass flow being the same
+  std::optional<double> thrust_sea_level_n; // x = vacuum_thrust / thrust_sea_level
   double diameter_m = 0.0;          // reference diameter while this is the lowest stage attached
   double jettison_mass_kg = 0.0;    // other mass dropped with this stage: an interstage, a fairing
   std::optional<double> ignition_mass_kg;  // M0 as the mission writes it: a check on the bookkeeping only

@@ -104,7 +104,7 @@ class Derivation {
     s.initial_mass_kg = mass_kg();
     s.mass_flow_kg_s = flow_kg_s;
     s.vacuum_thrust_n = v.vacuum_thrust_n;
-    s.thrust_ratio = v.thrust_ratio;
+    s.thrust_ratio = vehicle_thrust_ratio(v);
     s.diameter_m = v.diameter_m;
     if (duration_s) {
       const double burnt_kg = flow_kg_s * *duration_s;
@@ -139,7 +139,7 @@ class Derivation {
     s.initial_mass_kg = mass_kg();
     s.mass_flow_kg_s = 0.0;
     s.vacuum_thrust_n = 0.0;
-    s.thrust_ratio = stage(last_burnt_ ? *last_burnt_ : std::min(lowest_, n - 1)).thrust_ratio;
+    s.thrust_ratio = vehicle_thrust_ratio(stage(last_burnt_ ? *last_burnt_ : std::min(lowest_, n - 1)));
     s.diameter_m = stage(std::min(lowest_, n - 1)).diameter_m;
   }
 
@@ -157,6 +157,19 @@ class Derivation {
 double vehicle_mass_flow_kg_s(const VehicleStageSettings& stage) {
   if (stage.mass_flow_kg_s) return *stage.mass_flow_kg_s;
   return stage.vacuum_thrust_n / (kIspReferenceGravity_m_s2 * stage.specific_impulse_s.value_or(0.0));
+}
+
+double vehicle_thrust_ratio(const VehicleStageSettings& stage) {
+  if (stage.thrust_ratio) return *stage.thrust_ratio;
+  // One mass flow at every pressure, so T_vac / T_sl = I_sp / I_sp,sl (Eq. (6) at p = p_sl).
+  if (stage.isp_sea_level_s) return vehicle_vacuum_isp_s(stage) / *stage.isp_sea_level_s;
+  if (stage.thrust_sea_level_n) return stage.vacuum_thrust_n / *stage.thrust_sea_level_n;
+  return 1.0;
+}
+
+double vehicle_vacuum_isp_s(const VehicleStageSettings& stage) {
+  if (stage.specific_impulse_s) return *stage.specific_impulse_s;
+  return stage.vacuum_thrust_n / (kIspReferenceGravity_m_s2 * stage.mass_flow_kg_s.value_or(0.0));
 }
 
 double vehicle_ignition_mass_kg(const VehicleSettings& vehicle, std::size_t k) {

@@ -27,6 +27,13 @@ constexpr double kIspReferenceGravity_m_s2 = 9.80665;
 // A vehicle stage's propellant flow: as given, or T_vac / (g0 I_sp).
 double vehicle_mass_flow_kg_s(const VehicleStageSettings& stage);
 
+// Its vacuum I_sp: as given, or T_vac / (g0 mass flow).
+double vehicle_vacuum_isp_s(const VehicleStageSettings& stage);
+
+// x of Eq. (5), vacuum over sea-level thrust: thrust_ratio as given, or from isp_sea_level or
+// thrust_sea_level (the contract's "Vehicle keys in the analyst's words"); 1 with none of them.
+double vehicle_thrust_ratio(const VehicleStageSettings& stage);
+
 // Table 6's M0 of vehicle stage k: its stage mass and jettison mass, and everything above it,
 // the payload on top.
 double vehicle_ignition_mass_kg(const VehicleSettings& vehicle, std::size_t k);

@@ -136,6 +136,37 @@ TEST(VehicleForm, VehicleChecks) {
             "gravitational_parameter / earth_radius^2)");
 }
 
+// The contract's "Vehicle keys in the analyst's words": isp_sea_level or thrust_sea_level instead
+// of thrust_ratio, at most one of the three. Table 6's x = 1.15 is a sea-level I_sp of
+// 302.3 / 1.15 s (one mass flow at every pressure) or a sea-level thrust of 665000 / 1.15 lbf.
+TEST(VehicleForm, SeaLevelIspOrThrustGivesTheThrustRatio) {
+  const std::string m = fixture();
+  const double written = load_mission_text(m, "m.yaml").stages[0].thrust_ratio;
+  for (const std::string& key : {"isp_sea_level: 262.8695652173913 s", "thrust_sea_level: 578260.8695652174 lbf"}) {
+    const MissionSettings a = load_mission_text(edited(m, "thrust_ratio: 1.15", key), "m.yaml");
+    EXPECT_NEAR(a.stages[0].thrust_ratio, written, 1e-15 * written) << key;
+    EXPECT_EQ(a.stages[1].thrust_ratio, a.stages[0].thrust_ratio) << key << ": the coast keeps the burn's";
+    // The resolved mission writes the vehicle stage's key as given (no default thrust_ratio beside
+    // it, which would be refused) and loads back to the same ratio, bit for bit.
+    JsonWriter out;
+    write_resolved_mission(out, a);
+    const MissionSettings b = load_mission_text(out.str(), "b.json");
+    EXPECT_FALSE(b.vehicle->stages[0].thrust_ratio) << key;
+    EXPECT_EQ(b.vehicle->stages[0].isp_sea_level_s, a.vehicle->stages[0].isp_sea_level_s) << key;
+    EXPECT_EQ(b.vehicle->stages[0].thrust_sea_level_n, a.vehicle->stages[0].thrust_sea_level_n) << key;
+    EXPECT_EQ(b.stages[0].thrust_ratio, a.stages[0].thrust_ratio) << key;
+  }
+  EXPECT_EQ(load_mission_text(edited(m, "      thrust_ratio: 1.15\n", ""), "m.yaml").stages[0].thrust_ratio, 1.0)
+      << "none of the three: no loss at sea level";
+  EXPECT_EQ(error_of(edited(m, "thrust_ratio: 1.15", "thrust_sea_level: 578000 lbf\n      isp_sea_level: 262 s")),
+            "m.yaml:16:7: vehicle.first.isp_sea_level: found both thrust_sea_level and isp_sea_level, expected "
+            "isp_sea_level or thrust_sea_level, not both: each gives the sea-level performance, x of Eq. (5), and a "
+            "stage has one");
+  EXPECT_EQ(error_of(edited(m, "thrust_ratio: 1.15", "thrust_sea_level: 700000 lbf")),
+            "m.yaml:15:25: vehicle.first.thrust_sea_level: found \"700000 lbf\" (above the vacuum_thrust, 2958067 N), "
+            "expected a sea-level thrust of at most the vacuum thrust: the back pressure of the air can only lower it");
+}
+
 TEST(VehicleForm, TheRawFormKeepsItsRequiredKeys) {
   const std::string m = minimal_mission();
   EXPECT_EQ(error_of(edited(m, "    initial_mass: 400000 lb\n", "")),

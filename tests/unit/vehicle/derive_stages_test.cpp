@@ -146,6 +146,32 @@ TEST(DeriveStages, AGivenMassFlowIsUsedAsIs) {
   expect_rel(d.stages[0].duration_s, 120.0, "TBD = 264000 / 2200");
 }
 
+// The contract's "Vehicle keys in the analyst's words": x of Eq. (5) from a sea-level I_sp or a
+// sea-level thrust. Eq. (6) at p = p_sl gives T_sl = T_vac / x; one mass flow at every pressure
+// makes I_sp,sl = T_sl / (g0 mdot) = I_sp / x. So Table 6's x = 1.15 is a sea-level I_sp of
+// 302.3 / 1.15 = 262.8695652... s, or a sea-level thrust of 665000 / 1.15 = 578260.869... lbf.
+TEST(DeriveStages, SeaLevelPerformanceInTheAnalystsWords) {
+  VehicleSettings v = table6();
+  v.stages[0].thrust_ratio.reset();
+  EXPECT_EQ(derive_vehicle(v, motion_ids(4)).stages[0].thrust_ratio, 1.0) << "none of the three: x = 1";
+
+  v.stages[0].isp_sea_level_s = 302.3 / 1.15;
+  expect_rel(derive_vehicle(v, motion_ids(4)).stages[0].thrust_ratio, 1.15, "x = isp / isp_sea_level");
+  expect_rel(derive_vehicle(v, motion_ids(4)).stages[1].thrust_ratio, 1.15, "the coast keeps the burn's x");
+
+  v.stages[0].isp_sea_level_s.reset();
+  v.stages[0].thrust_sea_level_n = 665000 / 1.15 * kLbf;
+  expect_rel(derive_vehicle(v, motion_ids(4)).stages[0].thrust_ratio, 1.15, "x = vacuum_thrust / thrust_sea_level");
+
+  // A stage given by its mass flow: its vacuum I_sp is T_vac / (g0 mdot) = 314.3 s for Table 6's
+  // second stage written as 220000 / 314.3 lb/s.
+  v.stages[1].specific_impulse_s.reset();
+  v.stages[1].mass_flow_kg_s = 220000 / 314.3 * kLb;
+  v.stages[1].thrust_ratio.reset();
+  v.stages[1].isp_sea_level_s = 314.3 / 1.25;
+  expect_rel(derive_vehicle(v, motion_ids(4)).stages[2].thrust_ratio, 1.25, "x from the mass-flow form's I_sp");
+}
+
 TEST(DeriveStages, ADropOnACoastSheds) {
   VehicleSettings v = table6();
   v.motion[1].drops = 0;  // drop the spent first stage before the coast instead
