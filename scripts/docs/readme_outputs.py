@@ -13,6 +13,7 @@ section lies between `<!-- section:NAME -->` and `<!-- /section:NAME -->` and is
   output-check   stdout of `ascent check missions/`
   output-study   stdout of `ascent study --repeats 0` (the convergence tables, markdown, no times)
   output-rotation-study  stdout of `ascent rotation-study --format markdown` (Problem 1, 0-330 deg)
+  output-paths   stdout of `ascent schema --paths` (every number path, from the field table)
 
 A change to the solver's numbers, the text report or the shipped missions shows up here, and
 the README is regenerated with --write. `--sections output-fig7` (or any names) renders only
@@ -75,6 +76,10 @@ def render_rotation_study(ascent, _work):
     return run([ascent, "rotation-study", "--format", "markdown"])
 
 
+def render_paths(ascent, _work):
+    return run([ascent, "schema", "--paths"])
+
+
 # name: (renderer, where it comes from)
 SECTIONS = {
     "output-solve": (render_solve, f"`ascent solve {FIG7_MISSIONS[0]}`"),
@@ -82,6 +87,7 @@ SECTIONS = {
     "output-check": (render_check, "`ascent check missions/`"),
     "output-study": (render_study, "`ascent study --repeats 0`"),
     "output-rotation-study": (render_rotation_study, "`ascent rotation-study --format markdown`"),
+    "output-paths": (render_paths, "`ascent schema --paths`"),
 }
 
 

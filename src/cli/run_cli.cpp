@@ -47,7 +47,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* sweep_command = add_sweep_command(app, sweep);
   CLI::App* check_command = add_check_command(app, check);
   CLI::App* validate_command = add_validate_command(app, validate);
-  CLI::App* schema_command = add_schema_command(app);
+  SchemaOptions schema_options;
+  CLI::App* schema_command = add_schema_command(app, schema_options);
   AtmosphereOptions atmosphere;
   CLI::App* atmosphere_command = add_atmosphere_command(app, atmosphere);
   StudyOptions study;
@@ -81,7 +82,7 @@ int run_cli(int argc, char** argv) {
       if (sweep_command->parsed()) return run_sweep(sweep);
       if (check_command->parsed()) return run_check(check);
       if (validate_command->parsed()) return run_validate(validate);
-      if (schema_command->parsed()) return run_schema();
+      if (schema_command->parsed()) return run_schema(schema_options);
       if (atmosphere_command->parsed()) return run_atmosphere(atmosphere);
       if (study_command->parsed()) return run_study(study);
       if (apogee_command->parsed()) return run_apogee(apogee);

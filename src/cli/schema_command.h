@@ -1,5 +1,6 @@
 // `ascent schema`: the mission JSON Schema on stdout, from which schemas/mission.schema.json is
-// regenerated.
+// regenerated; `ascent schema --paths`: every number path's pattern, from which the README's
+// "What can vary" table is regenerated.
 #pragma once
 
 namespace CLI {
@@ -8,7 +9,11 @@ class App;
 
 namespace ascent {
 
-CLI::App* add_schema_command(CLI::App& app);
-int run_schema();
+struct SchemaOptions {
+  bool paths = false;
+};
+
+CLI::App* add_schema_command(CLI::App& app, SchemaOptions& options);
+int run_schema(const SchemaOptions& options);
 
 }  // namespace ascent

@@ -108,6 +108,20 @@ void add_target_paths(const MissionSettings& mission, std::vector<SettingsPath>&
   }
 }
 
+}  // namespace
+
+std::string target_path_patterns_markdown() {
+  return "| `targets.N.GOAL` | the goal's kind (sweeps only) | The value target N solves its goal GOAL for, such as "
+         "`targets.1.flight_path_angle`. |\n"
+         "| `targets.N.tolerance` | the kind of the target's `vary` (sweeps only) | The secant method's step "
+         "tolerance. |\n"
+         "| `targets.N.goal_tolerance` | the goal's kind (sweeps only) | How close the goal must come; "
+         "`targets.N.goal_tolerance.GOAL` for one goal of several (Newton's method). |\n"
+         "| `targets.N.max_iterations` | an integer (sweeps only) | The most trials target N may fly. |\n";
+}
+
+namespace {
+
 const std::string kExpectedPath =
     "a number of this mission that a sweep can vary: STAGE_ID.FIELD, STAGE_ID.tilt.FIELD, "
     "STAGE_ID.attitude.pitch.N, STAGE_ID.attitude.heading.N, environment.FIELD, integrator.tolerance, launch.pitch_over.FIELD, launch_site.FIELD, targets.N.FIELD (N from 1), vehicle.payload "

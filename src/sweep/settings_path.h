@@ -46,6 +46,11 @@ struct SettingsPath {
 // is every path optimize varies.
 std::vector<SettingsPath> sweepable_paths(const MissionSettings& mission);
 
+// The rows a sweep adds to the number paths (loader/path_patterns.h), as a Markdown table's rows
+// in its columns (path, a value of, what it is): a target's goal values and tolerances, which
+// add_target_paths() names per target.
+std::string target_path_patterns_markdown();
+
 // The path `text` of `mission`; throws InputError (file "--vary", exit 2) naming the nearest
 // path when there is none, and saying why when it names a target's own `vary` or an optimize
 // variable.

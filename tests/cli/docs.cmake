@@ -22,7 +22,7 @@ add_test(NAME docs.mission_format_tool
 add_test(NAME docs.readme_outputs
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs/readme_outputs.py $<TARGET_FILE:ascent> --check
           --readme ${PROJECT_SOURCE_DIR}/README.md --sections output-solve output-check output-study
-          output-rotation-study)
+          output-rotation-study output-paths)
 add_test(NAME docs.readme_outputs_fig7
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs/readme_outputs.py $<TARGET_FILE:ascent> --check
           --readme ${PROJECT_SOURCE_DIR}/README.md --sections output-fig7)

@@ -38,7 +38,7 @@ FIRST_SCREEN = [
 ]
 TEAM_SECTIONS = ["sweeps", "failures", "injection", "accuracy", "performance"]
 GENERATED_SECTIONS = ["mission-format", "output-solve", "output-fig7", "output-check",
-                      "output-rotation-study"]
+                      "output-rotation-study", "output-paths"]
 MAX_IMAGE_BYTES = 300_000
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
