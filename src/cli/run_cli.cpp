@@ -17,6 +17,7 @@
 #include "cli/rotation_study_command.h"
 #include "cli/schema_command.h"
 #include "cli/solve_command.h"
+#include "cli/stats_command.h"
 #include "cli/study_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
@@ -56,6 +57,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* apogee_command = add_apogee_command(app, apogee);
   RotationStudyOptions rotation_study;
   CLI::App* rotation_study_command = add_rotation_study_command(app, rotation_study);
+  StatsOptions stats;
+  CLI::App* stats_command = add_stats_command(app, stats);
   // Set after the commands so they stay strict: only the top level collects unknown words, so
   // that `ascent bogus` is reported as such rather than as a missing command.
   app.allow_extras();
@@ -86,6 +89,7 @@ int run_cli(int argc, char** argv) {
       if (study_command->parsed()) return run_study(study);
       if (apogee_command->parsed()) return run_apogee(apogee);
       if (rotation_study_command->parsed()) return run_rotation_study_command(rotation_study);
+      if (stats_command->parsed()) return run_stats(stats);
       return std::nullopt;
     };
     if (const std::optional<int> status = run()) {

@@ -31,6 +31,8 @@ RULES = [
          why="settings are plain data, units and integrators generic: physics builds on them, not the reverse"),
     dict(files=["base/"], only=["base/"],
          why="base/ is the floor every layer stands on, so it stands on nothing else"),
+    dict(files=["report/"], only=["base/", "report/", "output/text_table.h"],
+         why="report/ reads finished runs' files back, so it needs no solver, no physics and no settings"),
 ]
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
@@ -125,6 +127,8 @@ CLEAN_TREE = {
     "settings/s.h": ['#include "units/q.h"', '#include <vector>'],
     "base/termination.h": ['#include "base/other.h"', '#include <string>'],
     "output/out.h": ['// #include "cli/run_cli.h" in a comment is not an include'],
+    "report/stats.h": ['#include "base/json_writer.h"', '#include "output/text_table.h"', '#include "report/csv.h"'],
+    "report/csv.h": [],
 }
 
 # (file, its lines, the line that breaks a rule, the index of that rule in RULES): one per rule.
@@ -134,6 +138,7 @@ PLANTED = [
     ("analysis/injection.h", ["#pragma once", "", '  #  include "solve/summary.h"'], 3, 2),
     ("integrate/dopri5.h", ['#include "physics/state.h"'], 1, 3),
     ("base/json_writer.cpp", ['#include "base/json_writer.h"', '#include "units/quantity.h"'], 2, 4),
+    ("report/kml.cpp", ['#include "report/csv.h"', '#include "output/text_table.h"', '#include "solve/summary.h"'], 3, 5),
 ]
 
 
