@@ -13,6 +13,7 @@
 #include "cli/atmosphere_command.h"
 #include "cli/check_command.h"
 #include "cli/exit_status.h"
+#include "cli/export_command.h"
 #include "cli/interrupt.h"
 #include "cli/rotation_study_command.h"
 #include "cli/schema_command.h"
@@ -59,6 +60,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* rotation_study_command = add_rotation_study_command(app, rotation_study);
   StatsOptions stats;
   CLI::App* stats_command = add_stats_command(app, stats);
+  ExportOptions export_options;
+  CLI::App* export_command = add_export_command(app, export_options);
   // Set after the commands so they stay strict: only the top level collects unknown words, so
   // that `ascent bogus` is reported as such rather than as a missing command.
   app.allow_extras();
@@ -90,6 +93,7 @@ int run_cli(int argc, char** argv) {
       if (apogee_command->parsed()) return run_apogee(apogee);
       if (rotation_study_command->parsed()) return run_rotation_study_command(rotation_study);
       if (stats_command->parsed()) return run_stats(stats);
+      if (export_command->parsed()) return run_export(export_options);
       return std::nullopt;
     };
     if (const std::optional<int> status = run()) {
