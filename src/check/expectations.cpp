@@ -209,28 +209,41 @@ std::string describe(const ExpectationResult& result) {
     if (result.checks.empty()) return "no values to compare";
     return fmt::format("{} value{} within tolerance", result.checks.size(), result.checks.size() == 1 ? "" : "s");
   }
-  const ValueCheck& worst = *result.worst;
-  if (!worst.expected_text.empty()) {
-    return fmt::format("{}: got {}, expected {}", worst.what, worst.present ? worst.got_text : "nothing (not in the summary)",
-                       worst.expected_text);
+  return describe_check(*result.worst);
+}
+
+std::string describe_check(const ValueCheck& check) {
+  if (!check.expected_text.empty()) {
+    return fmt::format("{}: got {}, expected {}", check.what, check.present ? check.got_text : "nothing (not in the summary)",
+                       check.expected_text);
   }
   // Lengths and speeds in km and km/s, as the summary, the report and the missions write them
   // (185.2 km, not 185200 m); the comparison itself was made in SI.
-  const auto shown = [&](double si) { return in_report_units(worst.unit.c_str(), si).value; };
-  const char* report_unit = in_report_units(worst.unit.c_str(), 0.0).unit;
+  const auto shown = [&](double si) { return in_report_units(check.unit.c_str(), si).value; };
+  const char* report_unit = in_report_units(check.unit.c_str(), 0.0).unit;
   const std::string unit = *report_unit ? std::string(" ") + report_unit : "";
   // Shortest round-trip for got and expected: a miss in the last digits must stay visible.
   // A NaN is a value the flight leaves undefined (a planar flight's heading, a circular orbit's
   // argument of perigee), never a number to compare.
-  const std::string got = !worst.present            ? "nothing (not in the summary)"
-                          : std::isnan(worst.got) ? "undefined (NaN)"
-                                                  : fmt::format("{}{}", shown(worst.got), unit);
-  std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", worst.what, got, shown(worst.expected.value), unit,
-                                 significant(shown(worst.allowed), 3), unit);
-  if (worst.present && std::isfinite(worst.got)) {
-    text += fmt::format(" (off by {}{})", significant(shown(worst.off), 3), unit);
+  const std::string got = !check.present            ? "nothing (not in the summary)"
+                          : std::isnan(check.got) ? "undefined (NaN)"
+                                                  : fmt::format("{}{}", shown(check.got), unit);
+  std::string text = fmt::format("{}: got {}, expected {}{} ± {}{}", check.what, got, shown(check.expected.value), unit,
+                                 significant(shown(check.allowed), 3), unit);
+  if (check.present && std::isfinite(check.got)) {
+    text += fmt::format(" (off by {}{})", significant(shown(check.off), 3), unit);
   }
   return text;
+}
+
+std::vector<std::string> describe_misses(const ExpectationResult& result) {
+  if (!result.failure.empty()) return {result.failure};
+  std::vector<std::string> misses;
+  if (result.passed) return misses;
+  for (const ValueCheck& check : result.checks) {
+    if (!check.passed) misses.push_back(describe_check(check));
+  }
+  return misses;
 }
 
 }  // namespace ascent

@@ -46,4 +46,12 @@ ExpectationResult check_expectations(const ExpectSettings& expect, const Summary
 //   final.speed: got 8.4231 km/s, expected 8.424 km/s ± 0.0008424 km/s (off by -0.0009 km/s)
 std::string describe(const ExpectationResult& result);
 
+// One compared value as the check line writes its worst miss, e.g.
+//   final.speed: got 8.4231 km/s, expected 8.424 km/s ± 0.0008424 km/s (off by -0.0009 km/s)
+std::string describe_check(const ValueCheck& check);
+
+// Every value that missed, each as describe_check() writes it, in the order of the expect block;
+// a verdict not about one value (result.failure) alone. Empty when the result passed.
+std::vector<std::string> describe_misses(const ExpectationResult& result);
+
 }  // namespace ascent

@@ -11,8 +11,16 @@
 
 namespace ascent {
 
-void write_file_atomically(const std::string& file, std::string_view contents) {
+void check_file_writable(const std::string& file) {
   if (std::filesystem::is_directory(file)) throw OutputError(fmt::format("cannot write {}: it is a folder", file));
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder)) {
+    throw OutputError(fmt::format("cannot write {}: no folder {}", file, folder.string()));
+  }
+}
+
+void write_file_atomically(const std::string& file, std::string_view contents) {
+  check_file_writable(file);
   const std::string partial = file + ".partial";
   std::FILE* out = std::fopen(partial.c_str(), "wb");
   if (!out) throw OutputError(fmt::format("cannot write {}: {}", partial, std::strerror(errno)));

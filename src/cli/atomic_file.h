@@ -13,4 +13,8 @@ namespace ascent {
 // .partial file is left.
 void write_file_atomically(const std::string& file, std::string_view contents);
 
+// Throws OutputError now if `file` could not be written later because its folder is missing or
+// it is a folder itself: said before a long computation rather than after it.
+void check_file_writable(const std::string& file);
+
 }  // namespace ascent
