@@ -14,6 +14,7 @@
 #include "cli/check_command.h"
 #include "cli/exit_status.h"
 #include "cli/export_command.h"
+#include "cli/help_footer.h"
 #include "cli/interrupt.h"
 #include "cli/rotation_study_command.h"
 #include "cli/schema_command.h"
@@ -65,6 +66,7 @@ int run_cli(int argc, char** argv) {
   // Set after the commands so they stay strict: only the top level collects unknown words, so
   // that `ascent bogus` is reported as such rather than as a missing command.
   app.allow_extras();
+  app.footer(top_level_help_footer());
 
   try {
     app.parse(argc, argv);
@@ -115,7 +117,12 @@ int run_cli(int argc, char** argv) {
     print_error("interrupted; no output written");
     return exit_interrupted;
   }
-  print_error("no command given: solve, sweep, check, validate, schema or atmosphere (see 'ascent --help')");
+  // Every command, from the parser itself, so a new one cannot be left out of the list.
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  print_error(fmt::format("no command given: one of {} (see 'ascent --help')", names));
   return exit_invalid_input;
 }
 

@@ -33,6 +33,24 @@ expect_err_contains unknown_command "unknown command 'frobnicate'"
 run no_command "$ASCENT"
 expect_status no_command 2
 expect_err_is_one_error_line no_command
+# Bare `ascent` names every command `ascent --help` lists (issue 24, item 6: it named 6 of 9).
+mapfile -t listed < <(sed -n '/^Subcommands:/,/^$/s/^  \([a-z][a-z-]*\) .*/\1/p' "$SCRATCH/help.out")
+((${#listed[@]} >= 11)) || fail "--help lists only ${#listed[@]} commands: ${listed[*]}"
+expect_err_contains no_command "no command given: one of $(IFS=,; echo "${listed[*]}" | sed 's/,/, /g') (see 'ascent --help')"
+
+# --help ends with examples and the exit statuses; every example runs (exit 0), in order, from a
+# folder holding missions/, as a newcomer would type them.
+expect_out_contains help "Examples:"
+for status in "0    success" "1    the mission ran but failed" "2    invalid input" "130  interrupted"; do
+  expect_out_contains help "$status"
+done
+mkdir "$SCRATCH/examples" && ln -s "$SOURCE_DIR/missions" "$SCRATCH/examples/missions"
+mapfile -t examples < <(sed -n '/^Examples:/,/^$/s/^  ascent \(.*\)/\1/p' "$SCRATCH/help.out" | grep -v '^COMMAND --help$')
+((${#examples[@]} >= 6)) || fail "--help has only ${#examples[@]} examples"
+for example in "${examples[@]}"; do
+  (cd "$SCRATCH/examples" && eval "\"\$ASCENT\" $example" >/dev/null 2>"$SCRATCH/example.err") ||
+    fail "the --help example 'ascent $example' failed: $(head -c 400 "$SCRATCH/example.err")"
+done
 
 run solve_unknown_option "$ASCENT" solve "$PROBLEM1" --frobnicate
 expect_status solve_unknown_option 2
