@@ -291,8 +291,9 @@ def check_example_mission(lines, ascent, report):
 
 def check_commands(text, ascent, report):
     done = run([ascent, "--help"], None)
-    listed = re.findall(r"^  ([a-z][a-z-]*) ", done.stdout.split("Subcommands:", 1)[-1],
-                        re.MULTILINE)
+    # The block of commands ends at its blank line; the examples after it are not commands.
+    block = done.stdout.split("Subcommands:", 1)[-1].split("\n\n", 1)[0]
+    listed = re.findall(r"^  ([a-z][a-z-]*) ", block, re.MULTILINE)
     if not listed:
         report.fail(f"`ascent --help` lists no subcommands: {done.stdout}")
     for name in listed:
