@@ -21,9 +21,4 @@ struct JunitCase {
 
 std::string junit_xml(const std::vector<JunitCase>& cases);
 
-// `text` escaped for XML character data (in_attribute: for a double-quoted attribute, line breaks
-// kept as character references). Characters XML 1.0 cannot hold (controls other than tab and the
-// line breaks) become U+FFFD.
-std::string xml_escaped(const std::string& text, bool in_attribute);
-
 }  // namespace ascent

@@ -6,24 +6,11 @@
 #include <fmt/format.h>
 
 #include "base/json_writer.h"
+#include "base/xml_text.h"
 #include "report/utc_time.h"
 
 namespace ascent::report {
 namespace {
-
-// Text for XML character data: the three characters that could end or open markup escaped.
-std::string xml_text(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // KML's tuple: longitude,latitude,altitude, no spaces inside (KML 2.2, <coordinates>).
 void append_coordinates(std::string& out, const TrackPoint& p) {
@@ -37,14 +24,14 @@ std::string track_kml(const std::vector<TrackStage>& stages, const std::string& 
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n"
       "  <Document>\n";
-  out += "    <name>" + xml_text(name) + "</name>\n";
+  out += "    <name>" + xml_escaped(name, false) + "</name>\n";
   out +=
       "    <Style id=\"trajectory\">\n"
       "      <LineStyle><color>ff00c8ff</color><width>2</width></LineStyle>\n"
       "    </Style>\n";
   for (const TrackStage& stage : stages) {
     out += "    <Placemark>\n";
-    out += "      <name>" + xml_text(stage.id) + "</name>\n";
+    out += "      <name>" + xml_escaped(stage.id, false) + "</name>\n";
     out += "      <styleUrl>#trajectory</styleUrl>\n";
     out += "      <LineString>\n";
     out += "        <altitudeMode>absolute</altitudeMode>\n";
@@ -61,7 +48,7 @@ std::string track_kml(const std::vector<TrackStage>& stages, const std::string& 
   for (const TrackStage& stage : stages) {
     const TrackPoint& end = stage.points.back();
     out += "    <Placemark>\n";
-    out += fmt::format("      <name>{} end, t = {} s</name>\n", xml_text(stage.id), end.time_s);
+    out += fmt::format("      <name>{} end, t = {} s</name>\n", xml_escaped(stage.id, false), end.time_s);
     out += "      <Point>\n";
     out += "        <altitudeMode>absolute</altitudeMode>\n";
     out += "        <coordinates>";

@@ -5,6 +5,7 @@
 // error quotes what it found) stays well-formed XML.
 #include <gtest/gtest.h>
 
+#include "base/xml_text.h"
 #include "check/junit_report.h"
 
 namespace ascent {
