@@ -13,10 +13,13 @@
 #include "cli/atmosphere_command.h"
 #include "cli/check_command.h"
 #include "cli/exit_status.h"
+#include "cli/export_command.h"
+#include "cli/help_footer.h"
 #include "cli/interrupt.h"
 #include "cli/rotation_study_command.h"
 #include "cli/schema_command.h"
 #include "cli/solve_command.h"
+#include "cli/stats_command.h"
 #include "cli/study_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
@@ -57,9 +60,14 @@ int run_cli(int argc, char** argv) {
   CLI::App* apogee_command = add_apogee_command(app, apogee);
   RotationStudyOptions rotation_study;
   CLI::App* rotation_study_command = add_rotation_study_command(app, rotation_study);
+  StatsOptions stats;
+  CLI::App* stats_command = add_stats_command(app, stats);
+  ExportOptions export_options;
+  CLI::App* export_command = add_export_command(app, export_options);
   // Set after the commands so they stay strict: only the top level collects unknown words, so
   // that `ascent bogus` is reported as such rather than as a missing command.
   app.allow_extras();
+  app.footer(top_level_help_footer());
 
   try {
     app.parse(argc, argv);
@@ -87,6 +95,8 @@ int run_cli(int argc, char** argv) {
       if (study_command->parsed()) return run_study(study);
       if (apogee_command->parsed()) return run_apogee(apogee);
       if (rotation_study_command->parsed()) return run_rotation_study_command(rotation_study);
+      if (stats_command->parsed()) return run_stats(stats);
+      if (export_command->parsed()) return run_export(export_options);
       return std::nullopt;
     };
     if (const std::optional<int> status = run()) {
@@ -108,7 +118,12 @@ int run_cli(int argc, char** argv) {
     print_error("interrupted; no output written");
     return exit_interrupted;
   }
-  print_error("no command given: solve, sweep, check, validate, schema or atmosphere (see 'ascent --help')");
+  // Every command, from the parser itself, so a new one cannot be left out of the list.
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  print_error(fmt::format("no command given: one of {} (see 'ascent --help')", names));
   return exit_invalid_input;
 }
 
