@@ -9,6 +9,7 @@ by stage and restarted at every attitude node (the steering has kinks there). Ru
 
     reflight.py MISSION.yaml [--summary SUMMARY.json] [--orbit A_KM,E,I_DEG,RAAN_DEG,ARGP_DEG]
                 [--tolerance REL] [--orbit-tolerance A_KM,E,DEG] [--rtol RTOL]
+                [--budget-tolerance M_S]
 
 MISSION.yaml is best the `mission-resolved.yaml` that `ascent solve` writes (every default filled
 in, every optimised value applied), but any mission file in the subset flies.
@@ -30,13 +31,22 @@ of perigee, true anomaly) of the final inertial state. Then:
 Exit 1 also when the flight fails physically (below the ground, the integrator gives up); exit 2
 for a usage error, a mission whose mass runs out (an input error for ascent too) or one outside
 the subset, saying which feature. The subset: the
-rotating_earth model over a spherical Earth (j2 0), any rotation rate; atmospheres exponential and
-vacuum; aerodynamics constant and none; stages of motion in the stage form (no vehicle block)
-with constant mass flow and Eq. (6) thrust at any thrust ratio; steering by `attitude` tables,
-or none at all (b = u in the vertical rise before the first stage with attitude, b along v_p
-after it); launch at rest on the pad. Not flown: the planar model, J2, the rally6, us1976 and
-table atmospheres and aerodynamics, tilt windows, launch.pitch_over, a vehicle block, targets
-and optimize blocks (fly the resolved mission instead).
+rotating_earth model over a spherical Earth (j2 0), any rotation rate; atmospheres rally6 (Table 1
+as the reference page /work/shared/reference/rally6-appendix-d.md reads it, Eq. (15)), exponential
+and vacuum; aerodynamics rally6 (Eq. (10)-(12), the reference page's readings), constant and none;
+stages of motion in the stage form (no vehicle block) with constant mass flow and Eq. (6) thrust
+at any thrust ratio; steering by `attitude` tables and by the tilt windows of Eq. (18) in the
+launch plane; the vertical rise until the first of the first tilt window, launch.pitch_over (by
+time or by altitude, located as an event) and the first stage with attitude; launch at rest on
+the pad. Not flown: the planar model, J2, the us1976 and table atmospheres and aerodynamics, wind
+and density scales, guidance, a vehicle block, targets and optimize blocks (fly the resolved
+mission instead).
+
+Beside the state it integrates the loss budget of the contract ("the loss budget in 3-D gains
+rotation_km_s"): ideal (T_vac/M), back pressure ((T_vac - T)/M), steering (T (1 - cos a)/M), drag
+(D/M), gravity (-v_rel/|v_rel| . g) and rotation (v_rel/|v_rel| . (omega x (omega x r))), and prints
+how far ideal minus the losses misses the air-relative speed (the closure). --summary compares
+the losses with summary.json's `budget` too, within --budget-tolerance (default 1e-3 m/s).
 """
 
 import argparse
@@ -143,8 +153,17 @@ def read_mission(path):
     if flight.get("model", "planar") != "rotating_earth":
         raise Unflyable(f"outside the re-flight's subset: flight model {flight.get('model', 'planar')!r} "
                         "(only rotating_earth)")
-    if doc.get("launch", {}) and (doc["launch"].get("pitch_over") is not None):
-        unsupported("launch.pitch_over")
+    if doc.get("guidance"):
+        unsupported("a `guidance` block")
+    pitch_over = None
+    raw_pitch_over = (doc.get("launch") or {}).get("pitch_over")
+    if raw_pitch_over is not None:
+        pitch_over = {"angle": quantity(raw_pitch_over["flight_path_angle"], "angle", "launch.pitch_over.flight_path_angle"),
+                      "time": None, "altitude": None}
+        if raw_pitch_over.get("time") is not None:
+            pitch_over["time"] = quantity(raw_pitch_over["time"], "time", "launch.pitch_over.time")
+        else:
+            pitch_over["altitude"] = quantity(raw_pitch_over["altitude"], "length", "launch.pitch_over.altitude")
 
     env = dict(DEFAULTS)
     raw_env = doc.get("environment") or {}
@@ -155,9 +174,16 @@ def read_mission(path):
             env[key] = quantity(raw_env[key], kind, f"environment.{key}")
     if float(raw_env.get("j2", 0) or 0) != 0.0:
         unsupported("environment.j2 other than 0 (a spherical gravity field only)")
+    for key in ("wind", "density_scale", "wind_scale"):
+        if raw_env.get(key) is not None and not (key != "wind" and float(raw_env[key]) == 1.0):
+            unsupported(f"environment.{key}")
 
     atmosphere = raw_env.get("atmosphere", "rally6")
-    if atmosphere == "vacuum":
+    env["rally6_atmosphere"] = atmosphere == "rally6"
+    env["rho0"], env["scale_height"] = None, None
+    if atmosphere == "rally6":
+        pass
+    elif atmosphere == "vacuum":
         env["rho0"], env["scale_height"] = 0.0, None
     elif isinstance(atmosphere, dict) and atmosphere.get("model") == "exponential":
         env["rho0"] = quantity(atmosphere["density"], "density", "environment.atmosphere.density")
@@ -167,8 +193,10 @@ def read_mission(path):
         unsupported(f"atmosphere {name!r} (only exponential and vacuum)")
 
     aero = raw_env.get("aerodynamics", "rally6")
-    if aero == "none":
-        env["cd"], env["lift_slope"] = 0.0, 0.0
+    env["rally6_aerodynamics"] = aero == "rally6"
+    env["cd"], env["cdl"], env["lift_slope"] = 0.0, 0.0, 0.0
+    if aero in ("rally6", "none"):
+        pass
     elif isinstance(aero, dict) and aero.get("model") == "constant":
         env["cd"] = float(aero["drag_coefficient"])
         env["lift_slope"] = float(aero.get("lift_slope", 0) or 0)
@@ -191,10 +219,11 @@ def read_mission(path):
     for n, raw in enumerate(doc.get("stages") or [], 1):
         sid = raw.get("id", f"stage {n}")
         where = f"stages.{sid}"
-        if raw.get("tilt") is not None:
-            unsupported(f"{where}.tilt (a tilt window; only attitude tables)")
         if raw.get("vehicle_stage") is not None or raw.get("drop") is not None:
             unsupported(f"{where}: the vehicle form")
+        for key in ("thrust_scale", "isp_scale"):
+            if raw.get(key) is not None and float(raw[key]) != 1.0:
+                unsupported(f"{where}.{key}")
         if PROBLEMS:
             continue  # reported below; the rest of this stage need not be readable
         stage = {
@@ -207,7 +236,13 @@ def read_mission(path):
             "diameter": quantity(raw["diameter"], "length", f"{where}.diameter"),
             "pitch": None,
             "heading": None,
+            "tilt": None,
         }
+        tilt = raw.get("tilt")
+        if tilt is not None:
+            stage["tilt"] = {"amplitude": quantity(tilt["amplitude"], "rate", f"{where}.tilt.amplitude"),
+                             "start": quantity(tilt["start"], "time", f"{where}.tilt.start"),
+                             "duration": quantity(tilt["duration"], "time", f"{where}.tilt.duration")}
         attitude = raw.get("attitude")
         if attitude is not None:
             stage["pitch"] = read_table(attitude.get("pitch"), f"{where}.attitude.pitch")
@@ -220,7 +255,7 @@ def read_mission(path):
         raise Unflyable("outside the re-flight's subset: " + "; ".join(PROBLEMS))
     if not stages:
         raise Unflyable("no stages")
-    return {"name": doc.get("name", ""), "env": env, "launch": launch, "stages": stages}
+    return {"name": doc.get("name", ""), "env": env, "launch": launch, "stages": stages, "pitch_over": pitch_over}
 
 
 # ----------------------------------------------------------------------------------------------
@@ -248,29 +283,111 @@ def table_value(table, t):
     return float(np.interp(t, times, angles))
 
 
+# The report's atmosphere, Table 1 as the reference page prints it (km, g/cm^3, 1/km, km, -, dyn/cm^2):
+# y_f, y0, rho0, -2/(R + y0), H0, beta, p0. Layer i covers y_f(i-1) < y <= y_f(i), the first also
+# y <= 0; vacuum above 140 km.
+TABLE_1 = (
+    (10, 10, 4.176e-4, -3.1308e-4, 6.4087, -2.0378e-1, 2.614e5),
+    (25, 10, 4.176e-4, -3.1308e-4, 6.4087, 2.0064e-3, 2.614e5),
+    (45, 25, 4.048e-5, -3.1235e-4, 6.4388, 6.994e-2, 2.534e4),
+    (55, 55, 5.650e-7, -3.1099e-4, 7.8707, 2.4469e-3, 4.283e2),
+    (85, 85, 9.193e-9, -3.0945e-4, 5.7235, -7.2257e-2, 5.02),
+    (90, 85, 9.193e-9, -3.0945e-4, 5.7235, 1.7711e-3, 5.02),
+    (100, 90, 3.842e-9, -3.0921e-4, 5.7323, 6.1446e-2, 2.098),
+    (120, 100, 6.642e-10, -3.0873e-4, 6.3487, 2.6826e-1, 4.005e-1),
+    (140, 120, 3.613e-11, -3.0778e-4, 10.7986, 2.3350e-1, 4.324e-2),
+)
+
+
+def rally6_atmosphere(h):
+    """rho (kg/m^3), p (Pa) at altitude h (m): Eq. (15), H = H0 + beta (y - y0),
+    p = p0 (H0/H)^(1/beta), rho = rho0 (H0/H)^((1 + beta)/beta) / (1 + c (y - y0)), c = -2/(R + y0)."""
+    y = h / 1000.0
+    for top, base, rho0, curvature, H0, beta, p0 in TABLE_1:
+        if y > top:
+            continue
+        ratio = H0 / (H0 + beta * (y - base))
+        p = p0 * ratio ** (1.0 / beta)
+        rho = rho0 * ratio ** ((1.0 + beta) / beta) / (1.0 + curvature * (y - base))
+        return rho * 1000.0, p / 10.0
+    return 0.0, 0.0
+
+
+def rally6_coefficients(mach):
+    """C_D0, C_DL, dC_L/dalpha: Eq. (10)-(12) with the reference page's readings (4.6 in dC_L/dalpha,
+    -0.2818 in C_DL above Mach 1.5); the lower branch owns each branch point."""
+    a = mach - 1.14
+    if mach <= 0.88889:
+        cd0 = 0.25 + 0.3773 * math.exp(-16.6426 * a * a)
+    elif mach <= 1.28:
+        cd0 = 0.6273 - 30.902 * abs(a) ** 3.5
+    else:
+        cd0 = 0.17913 + 0.5318 / mach
+    if mach <= 1.5:
+        slope = 4.6 - 0.5 * math.cos(math.pi * mach / 1.1)
+        cdl = 1.822 - 0.298 * math.cos(math.pi * mach / 1.086)
+    else:
+        slope = 0.8 + 6.0 / mach
+        cdl = -0.2818 + 3.2727 / mach
+    return cd0, cdl, slope
+
+
+# The loss integrals carried beside r and v, in this order (m/s).
+LOSSES = ("ideal", "back_pressure", "steering", "drag", "gravity", "rotation")
+
+
 class Flight:
     def __init__(self, mission):
         self.m = mission
         env = mission["env"]
+        self.env = env
         self.mu = env["gravitational_parameter"]
         self.R = env["earth_radius"]
         self.p_sl = env["sea_level_pressure"]
         self.omega = np.array([0.0, 0.0, env["rotation_rate"]])
         self.rho0, self.H = env["rho0"], env["scale_height"]
-        self.cd, self.cl_alpha = env["cd"], env["lift_slope"]
         site = mission["launch"]
         self.u0 = up_at(site["latitude"], site["longitude"])
         _, e0, n0 = local_frame(self.u0)
         h0 = math.sin(site["azimuth"]) * e0 + math.cos(site["azimuth"]) * n0
         self.p_hat = np.cross(self.u0, h0)  # the launch plane's normal
-        # The vertical rise lasts until the first stage with attitude (no tilt nor pitch-over here).
-        self.first_attitude = next((i for i, s in enumerate(mission["stages"]) if s["pitch"] is not None), None)
+        self.pitch_over = mission["pitch_over"]
+        # The vertical rise ends at the first of: the first tilt window's start, the pitch-over,
+        # the first stage with attitude (its start). rise_end = (stage index, stage time) of the
+        # first tilt window or attitude stage; the pitch-over is flown as it comes.
+        self.rise_end = None
+        for i, s in enumerate(mission["stages"]):
+            if s["pitch"] is not None:
+                self.rise_end = (i, 0.0)
+                break
+            if s["tilt"] is not None:
+                self.rise_end = (i, s["tilt"]["start"])
+                break
+        self.rising = True
 
     def atmosphere(self, h):
-        if self.rho0 == 0.0:
-            return 0.0, 0.0
-        decay = math.exp(-h / self.H)
-        return self.rho0 * decay, self.p_sl * decay
+        """rho, p, speed of sound (c = sqrt(1.4 p / rho), Eq. (14); None in a vacuum)."""
+        if self.env["rally6_atmosphere"]:
+            rho, p = rally6_atmosphere(h)
+        elif self.rho0 == 0.0:
+            rho, p = 0.0, 0.0
+        else:
+            decay = math.exp(-h / self.H)
+            rho, p = self.rho0 * decay, self.p_sl * decay
+        return rho, p, (math.sqrt(1.4 * p / rho) if rho > 0.0 else None)
+
+    def coefficients(self, mach):
+        if self.env["rally6_aerodynamics"]:
+            return rally6_coefficients(mach)
+        return self.env["cd"], self.env["cdl"], self.env["lift_slope"]
+
+    def vertical(self, index, tau):
+        """Whether the body axis is still the local vertical at (stage index, stage time)."""
+        if not self.rising:
+            return False
+        if self.rise_end is None:
+            return True
+        return (index, tau) <= self.rise_end
 
     def body_axis(self, index, stage, tau, r, v_rel):
         u, e, n = local_frame(r)
@@ -278,78 +395,146 @@ class Flight:
             theta = table_value(stage["pitch"], tau)
             beta = table_value(stage["heading"], tau)
             return math.cos(theta) * (math.sin(beta) * e + math.cos(beta) * n) + math.sin(theta) * u
-        if self.first_attitude is None or index < self.first_attitude:
-            return u  # the vertical rise
+        if self.vertical(index, tau):
+            return u
         v_p = v_rel - np.dot(v_rel, self.p_hat) * self.p_hat
         norm = np.linalg.norm(v_p)
-        return v_p / norm if norm > 0 else u
+        if not norm > 0:
+            return u
+        along = v_p / norm
+        alpha = 0.0
+        tilt = stage["tilt"]
+        if tilt is not None and tilt["start"] < tau <= tilt["start"] + tilt["duration"]:
+            # Eq. (18): alpha = C (t - t0) [1 - (t - t0)/td] inside the window, in stage time.
+            x = tau - tilt["start"]
+            alpha = tilt["amplitude"] * x * (1.0 - x / tilt["duration"])
+        return math.cos(alpha) * along - math.sin(alpha) * np.cross(self.p_hat, along)
 
     def forces(self, index, stage, tau, r, v):
-        """Specific force (thrust, drag, lift over the mass) and the pieces for reports."""
+        """Specific force (thrust, drag, lift over the mass), its pieces for the loss budget."""
         radius = np.linalg.norm(r)
         h = radius - self.R
-        rho, p = self.atmosphere(h)
+        rho, p, sound = self.atmosphere(h)
         x = stage["thrust_ratio"]
-        thrust = stage["vacuum_thrust"] * (1.0 - (x - 1.0) / x * p / self.p_sl) if stage["vacuum_thrust"] else 0.0
+        thrust = stage["vacuum_thrust"] * (1.0 - (x - 1.0) / x * p / self.p_sl)  # Eq. (6)
         mass = stage["initial_mass"] - stage["mass_flow"] * tau
         v_rel = v - np.cross(self.omega, r)
         b = self.body_axis(index, stage, tau, r, v_rel)
         force = thrust * b
         speed = np.linalg.norm(v_rel)
-        if speed > 0.0 and rho > 0.0:
+        drag, alpha = 0.0, 0.0
+        if speed > 0.0:
             v_hat = v_rel / speed
-            q = 0.5 * rho * speed * speed
-            S = math.pi * stage["diameter"] ** 2 / 4.0
-            force = force - self.cd * q * S * v_hat  # constant C_D: no induced drag (C_DL = 0)
-            if self.cl_alpha != 0.0:
-                cross = np.cross(b, v_hat)
-                sin_alpha = np.linalg.norm(cross)
+            alpha = math.atan2(np.linalg.norm(np.cross(b, v_hat)), np.dot(b, v_hat))
+            if rho > 0.0:
+                q = 0.5 * rho * speed * speed
+                S = math.pi * stage["diameter"] ** 2 / 4.0
+                cd0, cdl, slope = self.coefficients(speed / sound)
+                drag = (cd0 + cdl * alpha * alpha) * q * S
+                force = force - drag * v_hat
                 w = b - np.dot(b, v_hat) * v_hat
-                if np.linalg.norm(w) > 0.0:
-                    force = force + self.cl_alpha * q * S * sin_alpha * unit(w)
-        return force / mass, mass
+                if slope != 0.0 and np.linalg.norm(w) > 0.0:
+                    force = force + slope * q * S * math.sin(alpha) * unit(w)
+        else:
+            v_hat = b  # on the pad the losses are taken along the axis the speed starts to grow in
+        g = -self.mu * r / radius ** 3
+        losses = np.array([
+            stage["vacuum_thrust"] / mass,
+            (stage["vacuum_thrust"] - thrust) / mass,
+            thrust * (1.0 - math.cos(alpha)) / mass,
+            drag / mass,
+            -np.dot(v_hat, g),
+            np.dot(v_hat, np.cross(self.omega, np.cross(self.omega, r))),
+        ])
+        return force / mass, g, losses
 
     def derivative(self, index, stage, t0):
-        mu = self.mu
-
         def f(t, y):
-            r, v = y[:3], y[3:]
-            accel, _ = self.forces(index, stage, t - t0, r, v)
-            radius = np.linalg.norm(r)
-            return np.concatenate([v, -mu * r / radius ** 3 + accel])
+            r, v = y[:3], y[3:6]
+            accel, g, losses = self.forces(index, stage, t - t0, r, v)
+            return np.concatenate([v, g + accel, losses])
 
         return f
+
+    def kick(self, y):
+        """launch.pitch_over: v_rel <- |v_rel| (cos gamma d + sin gamma u), d = unit(p x u), r kept."""
+        r, v = y[:3], y[3:6]
+        spin = np.cross(self.omega, r)
+        speed = np.linalg.norm(v - spin)
+        u = unit(r)
+        d = unit(np.cross(self.p_hat, u))
+        gamma = self.pitch_over["angle"]
+        y = y.copy()
+        y[3:6] = speed * (math.cos(gamma) * d + math.sin(gamma) * u) + spin
+        self.rising = False
+        return y
 
     def fly(self, rtol=1e-12):
         site = self.m["launch"]
         r = self.R * up_at(site["latitude"], site["longitude"])
         v = np.cross(self.omega, r)  # at rest on the pad
-        y = np.concatenate([r, v])
+        y = np.concatenate([r, v, np.zeros(len(LOSSES))])
         t = 0.0
         ends = []
-        atol = np.array([1e-6] * 3 + [1e-9] * 3)  # m, m/s: 1e-12 relative of |r| ~ 6.6e6 m is ~7e-6 m
+        # m, m/s, m/s: 1e-12 relative of |r| ~ 6.6e6 m is ~7e-6 m
+        atol = np.array([1e-6] * 3 + [1e-9] * 3 + [1e-9] * len(LOSSES))
+        self.rising = True
+        po = self.pitch_over
         for index, stage in enumerate(self.m["stages"]):
             duration = stage["duration"]
             mass_end = stage["initial_mass"] - stage["mass_flow"] * duration
             if mass_end <= 0.0:
                 raise Unflyable(f"stage {stage['id']}: the mass runs out ({mass_end} kg at its end)")
-            # Break points: attitude nodes inside the stage (the steering is only C0 there).
+            # Break points (the right-hand side is only C0 or jumps there): attitude nodes, the
+            # tilt window's ends, the end of the vertical rise and a timed pitch-over.
             breaks = {0.0, duration}
             if stage["pitch"] is not None:
                 for table in (stage["pitch"], stage["heading"]):
                     breaks.update(tn for tn in table[0] if 0.0 < tn < duration)
+            if stage["tilt"] is not None:
+                tilt = stage["tilt"]
+                breaks.update(x for x in (tilt["start"], tilt["start"] + tilt["duration"]) if 0.0 < x < duration)
+            if po is not None and po["time"] is not None and t < po["time"] < t + duration:
+                breaks.add(po["time"] - t)
             breaks = sorted(breaks)
             f = self.derivative(index, stage, t)
             for a, b in zip(breaks, breaks[1:]):
-                sol = solve_ivp(f, (t + a, t + b), y, method="DOP853", rtol=rtol, atol=atol)
-                if sol.status != 0:
-                    raise RuntimeError(f"stage {stage['id']}: integration failed: {sol.message}")
-                y = sol.y[:, -1]
-                if np.linalg.norm(y[:3]) < self.R - 1.0:
-                    raise RuntimeError(f"stage {stage['id']}: below the ground at t = {t + b} s")
+                lo = t + a
+                while True:
+                    if self.rising and po is not None and po["time"] is not None and po["time"] <= lo:
+                        y = self.kick(y)  # due at the start of this piece (time reached)
+                    events = None
+                    if self.rising and po is not None and po["altitude"] is not None:
+                        if np.linalg.norm(y[:3]) - self.R >= po["altitude"]:
+                            y = self.kick(y)
+                        else:
+                            def reached(tt, yy):
+                                return np.linalg.norm(yy[:3]) - self.R - po["altitude"]
+                            reached.terminal, reached.direction = True, 1.0
+                            events = [reached]
+                    sol = solve_ivp(f, (lo, t + b), y, method="DOP853", rtol=rtol, atol=atol, events=events)
+                    if sol.status == -1:
+                        raise RuntimeError(f"stage {stage['id']}: integration failed: {sol.message}")
+                    y = sol.y[:, -1]
+                    if np.linalg.norm(y[:3]) < self.R - 1.0:
+                        raise RuntimeError(f"stage {stage['id']}: below the ground at t = {sol.t[-1]} s")
+                    if sol.status == 1:  # the pitch-over altitude reached: kick there, go on
+                        y = self.kick(sol.y_events[0][0])
+                        lo = sol.t_events[0][0]
+                        continue
+                    break
+                # A pitch-over timed at this break point (a tilt window's start, say) comes before
+                # the end of the rise there, as in the planar model, whose psi is pi/2 up to it.
+                if self.rising and po is not None and po["time"] is not None and po["time"] <= t + b:
+                    y = self.kick(y)
+                # The rise ends at the start of the first tilt window (or attitude stage).
+                if self.rise_end is not None and (index, b) >= self.rise_end:
+                    self.rising = False
+            if self.rise_end is not None and index >= self.rise_end[0]:
+                self.rising = False
             t += duration
             ends.append({"id": stage["id"], "time_s": t, "mass_kg": mass_end, "r": y[:3].copy(),
-                         "v": y[3:].copy(), "index": index})
+                         "v": y[3:6].copy(), "losses": dict(zip(LOSSES, y[6:])), "index": index})
         return ends
 
     # Reported quantities, as the contract defines them.
@@ -493,6 +678,26 @@ def compare_csv(path, mine, rel, lines):
     return ok
 
 
+def compare_budget(budget, losses, tolerance, lines):
+    """summary.json's budget against the integrals flown here (m/s, absolute)."""
+    keys = {"back_pressure": "back_pressure_loss_km_s", "steering": "steering_loss_km_s", "drag": "drag_loss_km_s",
+            "gravity": "gravity_loss_km_s", "rotation": "rotation_km_s"}
+    ok = True
+    lines.append(f"budget (m/s, tolerance {tolerance:g}):")
+    for name, key in keys.items():
+        if key not in budget:
+            lines.append(f"  {key}: missing from the summary  OUT")
+            ok = False
+            continue
+        theirs = budget[key] * 1000.0
+        diff = abs(losses[name] - theirs)
+        good = diff <= tolerance
+        ok &= good
+        lines.append(f"  {key:42s} reflight {losses[name]:<24.17g} ascent {theirs:<24.17g} diff {diff:.3e}"
+                     f"{'' if good else '  OUT'}")
+    return ok
+
+
 def parse_list(text, n, what):
     try:
         values = [float(x) for x in text.split(",")]
@@ -515,6 +720,8 @@ def main(argv=None):
     parser.add_argument("--orbit-tolerance", default="1,1e-4,0.01",
                         help="a_km,e,deg: the --orbit tolerances (default 1 km, 1e-4, 0.01 deg)")
     parser.add_argument("--rtol", type=float, default=1e-12, help="DOP853's rtol (default 1e-12)")
+    parser.add_argument("--budget-tolerance", type=float, default=1e-3,
+                        help="m/s: how well each loss must agree with summary.json's budget (default 1e-3)")
     args = parser.parse_args(argv)
     orbit_target = parse_list(args.orbit, 5, "--orbit") if args.orbit else None
     orbit_tol = parse_list(args.orbit_tolerance, 3, "--orbit-tolerance")
@@ -549,6 +756,10 @@ def main(argv=None):
     if el["a_km"] > 0 and el["e"] < 1:
         print(f"       perigee altitude {el['a_km'] * (1 - el['e']) - flight.R / 1000:.6g} km, "
               f"apogee altitude {el['a_km'] * (1 + el['e']) - flight.R / 1000:.6g} km")
+    losses = final["losses"]
+    print("losses (m/s): " + ", ".join(f"{name} {losses[name]:.10g}" for name in LOSSES))
+    closure = (losses["ideal"] - sum(losses[name] for name in LOSSES[1:])) - d["speed_km_s"] * 1000.0
+    print(f"budget closure: ideal - losses - air-relative speed = {closure:.3e} m/s")
 
     status = 0
     if args.summary:
@@ -564,6 +775,8 @@ def main(argv=None):
             if end["id"] in stage_ends:
                 ok &= compare_state(f"end of {end['id']}", end, stage_ends[end["id"]], flight, args.tolerance, lines)
         ok &= compare_state("final", final, summary["final"], flight, args.tolerance, lines)
+        if summary.get("budget"):
+            ok &= compare_budget(summary["budget"], losses, args.budget_tolerance, lines)
         trajectory = os.path.join(os.path.dirname(os.path.abspath(args.summary)), "trajectory.csv")
         if os.path.exists(trajectory):
             ok &= compare_csv(trajectory, final, args.tolerance, lines)

@@ -8,8 +8,9 @@
 # is the independent re-flight of the optimum: it must reach Betts' target orbit (--orbit, to 1 km
 # on a, 1e-4 on e, 0.01 deg on the angles), while the mission's unoptimised guess, flown with the
 # block's start values, must not. The comparison must also see a difference: against the summary
-# of the optimum with one attitude node moved by 0.01 deg it exits 1. A mission outside the
-# script's subset (a tilt window) exits 2 and names the feature.
+# of the optimum with one attitude node moved by 0.01 deg it exits 1. Then the flights with the
+# Earth's rotation, a pitch-over and tilt windows (below). A mission outside the script's subset
+# (the us1976 atmosphere) exits 2 and names the feature.
 source "$(dirname "$0")/lib.sh"
 
 cd "$SOURCE_DIR" || exit 2
@@ -56,12 +57,63 @@ run orbit_guess "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/guess/mission-resolved.yaml
 expect_status orbit_guess 1
 expect_out_contains orbit_guess "orbit: DOES NOT HOLD"
 
+# Rotation on, with a pitch-over, a tilt window and lift (issue 25): the gravity-turn fixture
+# (tests/fixtures/good/rotating-earth-gravity-turn.yaml: dopri5 at 1e-12, the pitch-over at an
+# altitude) and the same with the pitch-over at a time. Every stage end, the last row and the loss
+# budget, rotation_km_s included, must agree: states to 1e-8 relative (measured 3.9e-9 on the
+# altitude, 81 km being the difference of two radii; |dr|/|r| 4.9e-11), each loss to 1e-5 m/s
+# (1e-8 of the largest, 1279 m/s; measured 1e-7). Each omega x r of the contract dropped from
+# src/physics (the launch state, the air velocity of the forces or of the steering, the
+# pitch-over, the centrifugal term of the budget) fails here; issue 25's note records by how much.
+turn=tests/fixtures/good/rotating-earth-gravity-turn.yaml
+sed 's/pitch_over: {altitude: 130 m,/pitch_over: {time: 9 s,/; s/^name: .*/name: rotating-earth-gravity-turn-timed/' \
+  "$turn" > "$SCRATCH/turn-timed.yaml"
+grep -q 'time: 9 s' "$SCRATCH/turn-timed.yaml" || fail "the timed pitch-over was not written into the fixture's copy"
+for variant in altitude timed; do
+  if [[ $variant == altitude ]]; then file=$turn; else file=$SCRATCH/turn-timed.yaml; fi
+  run "turn_$variant" "$ASCENT" solve "$file" --out "$SCRATCH/turn-$variant"
+  expect_status "turn_$variant" 0
+  run "turn_${variant}_agree" "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/turn-$variant/mission-resolved.yaml" \
+    --summary "$SCRATCH/turn-$variant/summary.json" --tolerance 1e-8 --budget-tolerance 1e-5
+  expect_status "turn_${variant}_agree" 0
+  expect_out_contains "turn_${variant}_agree" "summary: agrees"
+  expect_out_contains "turn_${variant}_agree" "rotation_km_s"
+done
+# The budget comparison sees a wrong rotation term: 1 mm/s off, it disagrees.
+"$PYTHON" -c 'import json,sys; d=json.load(open(sys.argv[1])); d["budget"]["rotation_km_s"] += 1e-6; json.dump(d, open(sys.argv[2], "w"))' \
+  "$SCRATCH/turn-altitude/summary.json" "$SCRATCH/turn-altitude/summary-edited.json"
+run turn_budget_off "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/turn-altitude/mission-resolved.yaml" \
+  --summary "$SCRATCH/turn-altitude/summary-edited.json" --tolerance 1e-8 --budget-tolerance 1e-5
+expect_status turn_budget_off 1
+expect_out_contains turn_budget_off "summary: DISAGREES"
+
+# The shipped 3-D missions (missions/rotating-earth, rally6 atmosphere and aerodynamics, tilt
+# windows, the Earth turning): their `expect` values are the program's own, flown with RK4 on the
+# report's mesh. Here each solved mission's resolved file, switched to dopri5 at 1e-12, is flown by
+# ascent and by the re-flight: they must agree to 1e-8 (measured 2.2e-10 to 5.6e-10) and the
+# budget to 1e-5 m/s. (The report's mesh itself is first-order near the rise's end and the Mach
+# 1.28 jump, which it steps across: its pinned altitudes lie 0.1 % to 5.7 % from these flights.)
+for name in cape-canaveral-due-east cape-canaveral-polar cape-canaveral-retrograde fig7-perigee-185km; do
+  run "solve_$name" "$ASCENT" solve "missions/rotating-earth/$name.yaml" --out "$SCRATCH/$name"
+  expect_status "solve_$name" 0
+  sed -e 's/^  method: rk4$/  method: dopri5/' -e 's/^  tolerance: 1e-10$/  tolerance: 1e-12/' -e 's/^name: \(.*\)/name: \1-dopri5/' \
+    "$SCRATCH/$name/mission-resolved.yaml" > "$SCRATCH/$name-dopri5.yaml"
+  grep -q '^  method: dopri5$' "$SCRATCH/$name-dopri5.yaml" || fail "$name: the resolved file was not switched to dopri5"
+  run "exact_$name" "$ASCENT" solve "$SCRATCH/$name-dopri5.yaml" --out "$SCRATCH/$name-dopri5"
+  expect_status "exact_$name" 0
+  run "agree_$name" "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/$name-dopri5.yaml" --summary "$SCRATCH/$name-dopri5/summary.json" \
+    --tolerance 1e-8 --budget-tolerance 1e-5
+  expect_status "agree_$name" 0
+  expect_out_contains "agree_$name" "summary: agrees"
+done
+
 # Outside the subset: exit 2, naming the feature.
-run solve_tilt "$ASCENT" solve missions/rotating-earth/cape-canaveral-due-east.yaml --out "$SCRATCH/cape"
-expect_status solve_tilt 0
-run tilt "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/cape/mission-resolved.yaml"
-expect_status tilt 2
-expect_err_contains tilt "tilt"
+sed 's/^  atmosphere: rally6$/  atmosphere: us1976/' missions/rotating-earth/cape-canaveral-due-east.yaml > "$SCRATCH/us1976.yaml"
+run solve_us1976 "$ASCENT" solve "$SCRATCH/us1976.yaml" --out "$SCRATCH/us1976"
+expect_status solve_us1976 0
+run us1976 "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/us1976/mission-resolved.yaml"
+expect_status us1976 2
+expect_err_contains us1976 "us1976"
 run bad_orbit "$PYTHON" "${REFLIGHT[@]}" "$mission" --orbit 1,2,3
 expect_status bad_orbit 2
 
