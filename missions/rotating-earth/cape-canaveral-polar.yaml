@@ -70,6 +70,17 @@ targets:
     max_iterations: 50
     goal_tolerance: 1e-6 rad
 
+# The values below are the program's own output (RK4 on the report's mesh, pinned so that a change
+# of the 3-D model or of its integration fails `ascent check`), not an independent reference. The
+# independent check is cli.reflight (tests/cli/reflight.sh): this mission's mission-resolved.yaml,
+# switched to dopri5 at 1e-12, flown by ascent and by scripts/check/reflight.py (the contract's
+# equations under scipy's DOP853, not src/physics) agrees at every stage end to 1e-8 (measured
+# 3.8e-10) and in the loss budget to 1e-5 m/s. The report's mesh steps across the jumps of the
+# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28 branch),
+# which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1, 10, 100
+# times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the exact one:
+# final altitude 89.152 against 84.040 km, 6.1 %, speed 1.3e-3 relative, and the
+# exact flight of the pinned amplitude ends at psi = -6.3e-3 rad.
 expect:
   targets:
     - {value: -0.009243025280357812 rad/s, rel_tolerance: 1e-6}

@@ -6,15 +6,15 @@ namespace ascent {
 
 LiveLine::LiveLine() : LiveLine(stderr, isatty(STDERR_FILENO) == 1) {}
 
-LiveLine::LiveLine(std::FILE* stream, bool enabled) : stream_(stream), enabled_(enabled) {}
+LiveLine::LiveLine(std::FILE* stream, bool enabled, Now now) : stream_(stream), enabled_(enabled), now_(now) {}
 
 LiveLine::~LiveLine() { clear(); }
 
-bool LiveLine::due() const { return !drawn_ || Clock::now() - last_draw_ >= std::chrono::milliseconds(200); }
+bool LiveLine::due() const { return !drawn_ || now_() - last_draw_ >= std::chrono::milliseconds(200); }
 
 void LiveLine::draw(std::string_view text) {
   if (!enabled_) return;
-  last_draw_ = Clock::now();
+  last_draw_ = now_();
   std::fputc('\r', stream_);
   std::fwrite(text.data(), 1, text.size(), stream_);
   std::fputs("\x1b[K", stream_);

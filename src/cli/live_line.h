@@ -11,10 +11,15 @@ namespace ascent {
 
 class LiveLine {
  public:
+  using Clock = std::chrono::steady_clock;
+  // Where the time of a draw comes from: the steady clock, or a test's own (so a test of the rate
+  // limit never depends on how fast the machine runs it).
+  using Now = Clock::time_point (*)();
+
   // On stderr, enabled when stderr is a terminal.
   LiveLine();
   // On `stream`, enabled as given (tests draw into a file).
-  LiveLine(std::FILE* stream, bool enabled);
+  LiveLine(std::FILE* stream, bool enabled, Now now = &Clock::now);
   ~LiveLine();  // clears the line
   LiveLine(const LiveLine&) = delete;
   LiveLine& operator=(const LiveLine&) = delete;
@@ -31,9 +36,9 @@ class LiveLine {
   void end_line();
 
  private:
-  using Clock = std::chrono::steady_clock;
   std::FILE* stream_;
   bool enabled_;
+  Now now_;
   bool drawn_ = false;
   Clock::time_point last_draw_{};
 };

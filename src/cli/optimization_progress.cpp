@@ -11,8 +11,9 @@ namespace ascent {
 OptimizationProgressLog::OptimizationProgressLog(const OptimizeSettings& optimize)
     : OptimizationProgressLog(optimize, stderr, isatty(STDERR_FILENO) == 1) {}
 
-OptimizationProgressLog::OptimizationProgressLog(const OptimizeSettings& optimize, std::FILE* stream, bool terminal)
-    : optimize_(optimize), stream_(stream), line_(stream, terminal) {}
+OptimizationProgressLog::OptimizationProgressLog(const OptimizeSettings& optimize, std::FILE* stream, bool terminal,
+                                                 LiveLine::Now now)
+    : optimize_(optimize), stream_(stream), line_(stream, terminal, now) {}
 
 void OptimizationProgressLog::report(const OptimizationProgress& progress) {
   latest_ = format_optimization_progress(progress, optimize_);

@@ -20,8 +20,9 @@ class OptimizationProgressLog {
  public:
   // On stderr, redrawn in place when stderr is a terminal.
   explicit OptimizationProgressLog(const OptimizeSettings& optimize);
-  // On `stream`, as a terminal or not (tests).
-  OptimizationProgressLog(const OptimizeSettings& optimize, std::FILE* stream, bool terminal);
+  // On `stream`, as a terminal or not, the rate limit timed by `now` (tests).
+  OptimizationProgressLog(const OptimizeSettings& optimize, std::FILE* stream, bool terminal,
+                          LiveLine::Now now = &LiveLine::Clock::now);
   // Interrupted, the last iteration stays on screen above the message that follows.
   ~OptimizationProgressLog() { line_.end_line(); }
 

@@ -7,11 +7,21 @@
 // (the second burn's 15 s steps while 1/M grows eightfold); halving the steps three times divides
 // it by 13.7, 15.2, 15.8, closing on Simpson's 16 as the steps enter the asymptotic range.
 // Asserted: under 2 m/s on the report mesh, each ratio within [13, 17] and rising.
+//
+// In 3-D (flight: rotating_earth) the budget gains the rotation term, the centrifugal part of the
+// air-relative acceleration (the contract: ideal - back-pressure - steering - drag - gravity -
+// rotation = the air-relative speed gained, the Coriolis force doing no work on v_rel). |v_rel| is
+// not a state there, so the identity closes to the integration error, not to rounding: flown with
+// dopri5 at 1e-12, measured 3e-9 m/s (the gravity-turn fixture) and 6e-9 m/s (Cape Canaveral due
+// east); asserted 1e-6 m/s, while the rotation term is -3.8 and -2.7 m/s, so a budget without it
+// misses by a thousand times the tolerance.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <utility>
 
+#include "loader/load_mission.h"
 #include "report_vehicle.h"
 #include "solve/solve_mission.h"
 
@@ -93,6 +103,35 @@ TEST(Regression, RocketEquationCountsEveryStageTheIntegralCounts) {
     const LossBudget& b = *s.budget;
     EXPECT_LT(std::fabs(b.ideal_delta_v_m_s - b.integrated_ideal_m_s), 2.0)
         << "vent " << vent_kg_s << " kg/s, thrust " << thrust_n << " N";
+  }
+}
+
+// The 3-D closure: the integral of T_vac/M less every loss, the rotation term included, is the
+// final air-relative speed.
+double closure_3d_m_s(const Summary& s) {
+  const LossBudget& b = *s.budget;
+  const double losses = b.gravity_loss_m_s + b.drag_loss_m_s + b.steering_loss_m_s + b.back_pressure_loss_m_s +
+                        b.rotation_m_s.value_or(0.0);
+  return b.integrated_ideal_m_s - losses - s.final->speed_m_s;
+}
+
+TEST(LossBudget, ClosesIn3DWithItsRotationTerm) {
+  MissionSettings cape =
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/rotating-earth/cape-canaveral-due-east.yaml");
+  cape.targets.clear();
+  cape.stages[0].tilt->amplitude_rad_s = -0.00900950871572478;  // the mission's converged tilt
+  cape.integrator.method = IntegratorMethod::dopri5;
+  cape.integrator.tolerance = 1e-12;
+  const MissionSettings turn =
+      load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/tests/fixtures/good/rotating-earth-gravity-turn.yaml");
+  for (const MissionSettings& m : {cape, turn}) {
+    SCOPED_TRACE(m.name);
+    const Summary s = solve_mission(m);
+    ASSERT_TRUE(s.ok()) << s.reason;
+    ASSERT_TRUE(s.budget.has_value());
+    ASSERT_TRUE(s.budget->rotation_m_s.has_value()) << "3-D: the rotation term is reported";
+    EXPECT_LT(*s.budget->rotation_m_s, -2.0) << "the centrifugal term helps an eastward ascent by metres per second";
+    EXPECT_NEAR(closure_3d_m_s(s), 0.0, 1e-6);
   }
 }
 

@@ -2,10 +2,11 @@
 // 340 flights, final_mass 7480.2 kg, max violation 0.03"; the violation is over each constraint's
 // tolerance, as OptimizationProgress defines it) and the convention of the other live output: on
 // a terminal a line redrawn in place (carriage return, text, erase to the end of the line, as the
-// sweep's progress line), elsewhere one line per iteration like the target log. Numbers are
-// hand-picked; a temporary file stands in for stderr.
+// sweep's progress line), at most once per 0.2 s, elsewhere one line per iteration like the target
+// log. Numbers are hand-picked; a temporary file stands in for stderr, a test clock for time.
 #include "cli/optimization_progress.h"
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -58,19 +59,33 @@ TEST(OptimizationProgress, NotATerminalLogsOneLinePerIteration) {
   std::fclose(file);
 }
 
+// The test's clock: the rate limit (at most one draw per 0.2 s, cli/live_line.h) is timed by it,
+// never by the wall clock, so a loaded machine cannot change what is drawn.
+LiveLine::Clock::time_point fake_now;
+LiveLine::Clock::time_point fake_clock() { return fake_now; }
+void advance_ms(int ms) { fake_now += std::chrono::milliseconds(ms); }
+
 TEST(OptimizationProgress, OnATerminalOneLineIsRedrawnAndEndedAtTheFinish) {
   const MissionSettings mission = optimise_mission();
   std::FILE* file = std::tmpfile();
   ASSERT_NE(file, nullptr);
   {
-    OptimizationProgressLog log(*mission.optimize, file, true);
+    OptimizationProgressLog log(*mission.optimize, file, true, &fake_clock);
     log.report({1, 5, 7000.0, 2.5});  // drawn: the first draw is always due
-    log.report({2, 10, 7400.5, 0.5});  // within 0.2 s: kept for the finish
+    advance_ms(100);
+    log.report({2, 10, 7400.5, 0.5});  // 0.1 s after the last draw: skipped
+    advance_ms(99);
+    log.report({3, 15, 7450.0, 0.25});  // 0.199 s: skipped, kept for later
+    advance_ms(1);
+    log.report({4, 20, 7470.0, 0.125});  // 0.2 s: drawn
+    advance_ms(50);
+    log.report({5, 25, 7480.0, 0.0625});  // 0.05 s: kept for the finish
     log.finish(optimal_result());
   }
   EXPECT_EQ(contents(file),
             "\roptimising: iteration 1, 5 flights, final_mass 7000 kg, max violation/tolerance 2.5\x1b[K"
-            "\roptimising: iteration 2, 10 flights, final_mass 7400.5 kg, max violation/tolerance 0.5\x1b[K\n"
+            "\roptimising: iteration 4, 20 flights, final_mass 7470 kg, max violation/tolerance 0.125\x1b[K"
+            "\roptimising: iteration 5, 25 flights, final_mass 7480 kg, max violation/tolerance 0.0625\x1b[K\n"
             "optimisation: optimal, 12 iterations, 340 flights, 2.1 ms per flight\n");
   std::fclose(file);
 }

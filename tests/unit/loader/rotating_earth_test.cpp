@@ -134,8 +134,14 @@ TEST(RotatingEarth, ATargetVariesANode) {
   MissionSettings changed = m;
   set_stage_parameter(changed.stages[0], p, 0.25);
   EXPECT_EQ(changed.stages[0].attitude->pitch[2].angle_rad, 0.25);
-  // A --set of a node a target varies is an error, as of any value a target varies.
-  EXPECT_NE(error_of(text, {{"burn1.attitude.pitch.3", "44 deg"}}), "loaded");
+  // A --set of a node a target varies is an error, as of any value a target varies (the contract's
+  // --set: "a path that a target or `optimize` varies is an input error"), named at the vary.
+  EXPECT_EQ(error_of(text, {{"burn1.attitude.pitch.3", "44 deg"}}),
+            "m.yaml:44:11: targets.1.vary: found burn1.attitude.pitch.3, which --set burn1.attitude.pitch.3 also "
+            "sets: targets.1 solves for it, so the set value would be overwritten, expected a --set of a value no "
+            "target varies (to start targets.1 elsewhere, --set targets.1.guesses)");
+  // A node the target does not vary may be set.
+  EXPECT_EQ(error_of(text, {{"burn1.attitude.pitch.2", "44 deg"}}), "loaded");
   // The resolved mission names the node again.
   EXPECT_NE(resolved_mission_yaml((m)).find("vary: burn1.attitude.pitch.3\n"), std::string::npos);
 }

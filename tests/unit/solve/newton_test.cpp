@@ -201,7 +201,11 @@ TEST(Newton, MinimumThatIsNotARootIsGoalMissed) {
   };
   const NewtonResult r = newton_solve(s, trial);
   EXPECT_EQ(r.status, NewtonStatus::goal_missed);
-  EXPECT_GE(r.iterations.back().residuals[0], 1.0);
+  // Where it stops: within the step tolerance of the minimum, x = 0 (closed form), so the residual
+  // is the minimum's 1 plus x^2 < 0.01 (measured: x = 0.0274, 1.00075, after 21 flights).
+  EXPECT_LT(std::fabs(r.iterations.back().values[0]), 0.1);
+  EXPECT_LT(r.iterations.back().residuals[0], 1.01);
+  EXPECT_LT(r.iterations.back().residuals[0], r.iterations.front().residuals[0]) << "it descended from 2";
   EXPECT_LT(r.trials, 50u);
 }
 
