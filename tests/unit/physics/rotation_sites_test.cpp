@@ -1,7 +1,22 @@
 // Each place where the contract's 3-D model ("3-D flight over a rotating Earth", interface.md)
 // subtracts or adds the Earth's rotation omega x r, tested on its own with the rotation on, so that
-// dropping the term fails a named test (issue 25; the mutations tried by hand are listed in the
-// issue's note). The sites and their references, all closed forms of the contract's formulas:
+// dropping the term fails a named test (issue 25). Each mutation was tried once by hand (edit
+// src/physics, build, run the unit and regression suites and cli.reflight, revert); what failed:
+//   v0 = 0 instead of omega x r0 (eci_launch_state): RotatingEarth.TheLaunchStateIsAtRestOnThePad,
+//     LossBudget.ClosesIn3DWithItsRotationTerm, RotatingEarthTargets.OverTheTurningEarth...,
+//     ...TheFlownPerigeeIsAGoalNewtonReaches, cli.reflight (every 3-D comparison);
+//   v instead of v_rel for q, Mach and the drag's direction (eci_forces): RotationSites.AtRest...,
+//     ...TheDragActsOnTheAirRelativeVelocity, LossBudget.ClosesIn3D..., RotatingEarthTargets.Over...,
+//     cli.reflight (Delta III, the gravity-turn fixture, the four missions); for q and Mach alone
+//     (the direction kept) the same;
+//   v instead of v_rel in the steering (eci_forces' body axis): RotationSites.TheBodyAxisFollows...,
+//     LossBudget.ClosesIn3D..., RotatingEarthTargets.Over... and ...TheFlownPerigee..., cli.reflight;
+//   |v| instead of |v_rel| in the pitch-over, or omega x r not added back (eci_pitch_over), each
+//     alone: RotationSites.ThePitchOverTurnsTheAirRelativeVelocity, LossBudget.ClosesIn3D...,
+//     cli.reflight (the gravity-turn fixture, both triggers);
+//   the budget's centrifugal term 0 (eci_budget_derivative): RotationSites.TheBudgetsRotationTerm...,
+//     LossBudget.ClosesIn3D..., cli.reflight (the budget of every 3-D comparison).
+// The sites and their references, all closed forms of the contract's formulas:
 //  * the launch state v0 = omega x r0: RotatingEarth.TheLaunchStateIsAtRestOnThePad
 //    (tests/unit/flight/rotating_earth_test.cpp);
 //  * the air velocity v_rel = v - omega x r in the aerodynamics: at rest in the air no force acts;
