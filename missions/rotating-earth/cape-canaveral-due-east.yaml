@@ -8,9 +8,9 @@ description: >-
   (missions/rally6/problem-1.yaml: -8.0681e-3 rad/s, 8.4236 km/s at 89.52 km) the amplitude is
   -9.0095e-3 rad/s and the injection 8.4559 km/s air-relative at 81.35 km, 8.8698 km/s inertial;
   the flown inclination is 28.501 deg (Eq. (26) says 28.5 exactly for a due-east launch).
-  Expected values are this solve's own (no independent reference exists for this flight), held to
-  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
-  tight enough that any change of the 3-D model or its integration fails.
+  Expected values are this solve's own (the comment above `expect` names their independent
+  check), held to 1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another
+  compiler's rounding, tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -79,11 +79,11 @@ targets:
 # switched to dopri5 at 1e-12, flown by ascent and by scripts/check/reflight.py (the contract's
 # equations under scipy's DOP853, not src/physics) agrees at every stage end to 1e-8 (measured
 # 5.6e-10) and in the loss budget to 1e-5 m/s. The report's mesh steps across the jumps of the
-# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28 branch),
-# which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1, 10, 100
-# times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the exact one:
-# final altitude 81.348 against 81.261 km, 0.11 %, speed 1.2e-4 relative, and the
-# exact flight of the pinned amplitude ends at psi = -1.0e-4 rad.
+# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28
+# branch), which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1,
+# 10, 100 times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the
+# exact one: final altitude 81.348 against 81.261 km, 0.11 %, speed 1.2e-4 relative, and the exact
+# flight of the pinned amplitude ends at psi = -1.0e-4 rad.
 expect:
   targets:
     - {value: -0.00900950871572478 rad/s, rel_tolerance: 1e-6}

@@ -5,9 +5,9 @@ description: >-
   re-solved for psi = 0 at the end of the last coast: a near-polar orbit, its inclination 87.28 deg,
   tilted off 90 deg by the pad's 408 m/s eastward speed, which also carries the vehicle 116 km east
   of the launch plane (crossrange, negative: the plane's normal points west for a northward launch).
-  Expected values are this solve's own (no independent reference exists for this flight), held to
-  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
-  tight enough that any change of the 3-D model or its integration fails.
+  Expected values are this solve's own (the comment above `expect` names their independent
+  check), held to 1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another
+  compiler's rounding, tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -76,11 +76,11 @@ targets:
 # switched to dopri5 at 1e-12, flown by ascent and by scripts/check/reflight.py (the contract's
 # equations under scipy's DOP853, not src/physics) agrees at every stage end to 1e-8 (measured
 # 3.8e-10) and in the loss budget to 1e-5 m/s. The report's mesh steps across the jumps of the
-# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28 branch),
-# which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1, 10, 100
-# times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the exact one:
-# final altitude 89.152 against 84.040 km, 6.1 %, speed 1.3e-3 relative, and the
-# exact flight of the pinned amplitude ends at psi = -6.3e-3 rad.
+# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28
+# branch), which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1,
+# 10, 100 times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the
+# exact one: final altitude 89.152 against 84.040 km, 6.1 %, speed 1.3e-3 relative, and the exact
+# flight of the pinned amplitude ends at psi = -6.3e-3 rad.
 expect:
   targets:
     - {value: -0.009243025280357812 rad/s, rel_tolerance: 1e-6}

@@ -5,9 +5,9 @@ description: >-
   rotation, its first-burn tilt re-solved for psi = 0 at the end of the last coast: a retrograde
   orbit, inclination 151.50 deg (180 - 28.5), that starts 408 m/s behind the pad's own motion: the
   same air-relative 8.40 km/s is 7.985 km/s inertial, 885 m/s less than due east.
-  Expected values are this solve's own (no independent reference exists for this flight), held to
-  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
-  tight enough that any change of the 3-D model or its integration fails.
+  Expected values are this solve's own (the comment above `expect` names their independent
+  check), held to 1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another
+  compiler's rounding, tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -76,11 +76,11 @@ targets:
 # switched to dopri5 at 1e-12, flown by ascent and by scripts/check/reflight.py (the contract's
 # equations under scipy's DOP853, not src/physics) agrees at every stage end to 1e-8 (measured
 # 2.5e-10) and in the loss budget to 1e-5 m/s. The report's mesh steps across the jumps of the
-# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28 branch),
-# which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1, 10, 100
-# times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the exact one:
-# final altitude 96.854 against 99.360 km, -2.5 %, speed 9.2e-4 relative, and the
-# exact flight of the pinned amplitude ends at psi = 3.1e-3 rad.
+# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28
+# branch), which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1,
+# 10, 100 times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the
+# exact one: final altitude 96.854 against 99.360 km, -2.5 %, speed 9.2e-4 relative, and the exact
+# flight of the pinned amplitude ends at psi = 3.1e-3 rad.
 expect:
   targets:
     - {value: -0.007555296128070275 rad/s, rel_tolerance: 1e-6}

@@ -10,9 +10,9 @@ description: >-
   inclination is 28.5008 deg. Against missions/rally6/fig7-two-goals.yaml, which solves the planar
   flight and corrects it after the fact (8.246 km/s inertial, apogee 1063 nmi), the 3-D flight
   needs -5.6852e-3 and -1.11325e-2 rad/s and injects at 8.2324 km/s inertial, apogee 1906.9 km.
-  Expected values are this solve's own (no independent reference exists for this flight), held to
-  1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another compiler's rounding,
-  tight enough that any change of the 3-D model or its integration fails.
+  Expected values are this solve's own (the comment above `expect` names their independent
+  check), held to 1e-6 relative (1e-5 deg on angles, 1 m on crossrange): loose for another
+  compiler's rounding, tight enough that any change of the 3-D model or its integration fails.
 
 flight:
   model: rotating_earth
@@ -67,11 +67,11 @@ targets:
 # switched to dopri5 at 1e-12, flown by ascent and by scripts/check/reflight.py (the contract's
 # equations under scipy's DOP853, not src/physics) agrees at every stage end to 1e-8 (measured
 # 2.2e-10) and in the loss budget to 1e-5 m/s. The report's mesh steps across the jumps of the
-# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28 branch),
-# which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1, 10, 100
-# times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the exact one:
-# final altitude 185.200 against 184.517 km, 0.37 %, speed 7.0e-5 relative, and the
-# exact flight of the pinned amplitude ends at psi = -8.7e-4 rad.
+# right-hand side that split_at_events lands on (the end of the vertical rise, the Mach 1.28
+# branch), which makes it first order (on the polar mission 5.7e-2, 8e-3, 8e-4 of the altitude at 1,
+# 10, 100 times the intervals; split, 1.3e-2, 3.3e-6, 6e-11), so the pinned flight lies off the
+# exact one: final altitude 185.200 against 184.517 km, 0.37 %, speed 7.0e-5 relative, and the exact
+# flight of the pinned amplitude ends at psi = -8.7e-4 rad.
 expect:
   targets:
     - {value: [-0.0056851591806788854 rad/s, -0.011132466496903332 rad/s], rel_tolerance: 1e-6}
