@@ -6,8 +6,8 @@
 # last trajectory row's ECI state to 1e-8 relative (measured: ~1e-11; the program flies dopri5 at
 # 1e-10, the script DOP853 at 1e-12), and the loss budget to the script's default 1e-3 m/s
 # (measured 2.7e-4 m/s on gravity, 1.9e-4 on steering: ascent's step control does not see the
-# loss integrals, so they are held less tightly than the state where the flow turns fast, just
-# after lift-off). The solve optimises (the mission's optimize block), so this
+# loss integrals (StateComponents<BudgetedEciState>), so they are held less tightly than the
+# state). The solve optimises (the mission's optimize block), so this
 # is the independent re-flight of the optimum: it must reach Betts' target orbit (--orbit, to 1 km
 # on a, 1e-4 on e, 0.01 deg on the angles), while the mission's unoptimised guess, flown with the
 # block's start values, must not. The comparison must also see a difference: against the summary
