@@ -3,7 +3,7 @@
 //  * known times within a stage of motion: the tilt window's edges (Eq. 18 has a kink at both),
 //    a time-triggered pitch-over, and the stage's end (or where its mass runs out);
 //  * state events: the atmosphere's layer edges (altitude, physics/atmosphere.h
-//    atmosphere_edges_m) and the aerodynamic branch points (Mach, physics/aerodynamics.h
+//    atmosphere_edges_m), the wind table's rows (physics/wind.h) and the aerodynamic branch points (Mach, physics/aerodynamics.h
 //    aerodynamic_branch_mach), crossed in either direction; an altitude-triggered pitch-over
 //    (rising, stops the integration so the flight loop can set psi); the apex of a vertical
 //    flight (speed falling through 0, stops it so the flight loop can turn the velocity,
@@ -23,6 +23,7 @@
 #include "physics/aerodynamics.h"
 #include "physics/atmosphere.h"
 #include "physics/loss_budget.h"
+#include "physics/wind.h"
 
 namespace ascent {
 
@@ -57,6 +58,11 @@ FlightEventList<X> flight_events(const FlightPlan& plan, bool pitch_over_pending
   for (double edge : atmosphere_edges_m(plan.environment))
     list.events.push_back({[p, edge](double, const X& x) { return flight_view(*p, x).altitude_m - edge; },
                            EventDirection::either, EventAction::restart, "atmosphere layer edge"});
+  // The wind table's rows (3-D only): the wind, so the aerodynamic force, kinks there and stops
+  // above the last row. None without a wind, so such a flight's steps are as before.
+  for (double edge : wind_edges_m(plan.environment))
+    list.events.push_back({[p, edge](double, const X& x) { return flight_view(*p, x).altitude_m - edge; },
+                           EventDirection::either, EventAction::restart, "wind table row"});
   for (double mach : aerodynamic_branch_mach(plan.environment))
     list.events.push_back({[p, mach](double, const X& x) {
                              const State& s = flight_view(*p, x);

@@ -4,12 +4,14 @@
 //  * Rally6PlanarDerivative: the planar State in the report's models (rally6 atmosphere and
 //    aerodynamics), with the models named at compile time, so the whole right-hand side inlines
 //    into the RK4 stages: Run 1's trials evaluate it 280 times a flight. The arithmetic is the
-//    same function's (physics/forces.h, forces_with_models), so the flight is the same bit for bit.
+//    same function's (physics/forces.h, forces_with_models), so the flight is the same bit for bit
+//    (the density scaled as physics/atmosphere.h's atmosphere() scales it).
 #pragma once
 
 #include "flight/flight_model.h"
 #include "flight/flight_plan.h"
 #include "physics/aerodynamics.h"
+#include "physics/atmosphere.h"
 #include "physics/equations_of_motion.h"
 #include "physics/forces.h"
 #include "physics/rally6_atmosphere.h"
@@ -28,7 +30,8 @@ struct PlanDerivative {
 struct Rally6PlanarDerivative {
   State operator()(const FlightPlan& plan, const StageModel& stage, double t, const State& x) const {
     const ForceSample f = forces_with_models(
-        stage, plan.environment, t, x, [](double altitude_m) { return rally6_atmosphere(altitude_m); },
+        stage, plan.environment, t, x,
+        [&plan](double altitude_m) { return scaled_density(rally6_atmosphere(altitude_m), plan.environment.density_scale); },
         [](double mach) { return rally6_coefficients(mach); });
     return state_derivative(plan.environment, x, f);
   }

@@ -22,7 +22,11 @@ bool fails_to_lift_off(const FlightPlan& plan, std::size_t first, const X& start
   const State at = flight_view(plan, start);
   // On the ground: exactly 0 in the planar model; the 3-D pad is at |r0| = R to rounding.
   const bool on_ground = eci(start) != nullptr ? std::fabs(at.altitude_m) <= 1e-6 : at.altitude_m == 0.0;
-  if (!(at.speed_m_s == 0.0 && on_ground)) return false;  // not at rest on the ground
+  // At rest on the ground: in 3-D, v - omega x r = 0, which the view's air-relative speed is only
+  // without a wind (a wind at the pad moves the air past a vehicle at rest).
+  const double ground_speed_m_s =
+      eci(start) != nullptr ? norm(ground_velocity(plan.environment, *eci(start))) : at.speed_m_s;
+  if (!(ground_speed_m_s == 0.0 && on_ground)) return false;  // not at rest on the ground
   const X d = flight_derivative(plan, plan.stages[first].model, 0.0, start);
   if (const EciState* s = eci(start)) {
     // At rest in the turning frame the Coriolis term is 0: what lifts is the radial part of the

@@ -53,7 +53,16 @@ class Binder {
     EnvironmentSettings e;
     bind_numbers(env, *mission_block().field("environment")->block, &e);
     bind_models(env, source, e);
+    if (const Checked* wind = env.member("wind")) e.wind = std::make_shared<const WindSettings>(wind_rows(*wind));
     return e;
+  }
+
+  static WindSettings wind_rows(const Checked& wind) {
+    WindSettings w;
+    for (const Checked& row : wind.member("table")->items) {
+      w.rows.push_back({row.items.at(0).number, row.items.at(1).number, row.items.at(2).number});
+    }
+    return w;
   }
 
   StageSettings stage(const Checked& checked, MissionSettings& m) {

@@ -250,6 +250,45 @@ FieldSpec node_table(std::string_view key, std::string_view description) {
   return f;
 }
 
+const BlockSpec& wind_row_block() {
+  static const BlockSpec spec{
+      "wind_row", "a wind row", "wind rows",
+      "[altitude, speed, from]: the wind at this altitude.",
+      {
+          quantity("altitude", Kind::length, "Geometric altitude; a table's altitudes strictly increase.")
+              .bounded(Bound::finite),
+          quantity("speed", Kind::speed, "The wind's speed, 0 or more.").bounded(Bound::non_negative),
+          quantity("from", Kind::angle,
+                   "The azimuth it blows from, north through east (the meteorological convention: 270 deg, a west "
+                   "wind, blows toward the east); from -360 deg to 360 deg, linear between rows as written (no "
+                   "wrapping).")
+              .within(-2.0 * M_PI, 2.0 * M_PI, false, "an azimuth from -360 deg to 360 deg"),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& wind_block() {
+  static const BlockSpec spec = [] {
+    FieldSpec table;
+    table.key = "table";
+    table.type = FieldType::node_table;
+    table.block = &wind_row_block();
+    table.min_items = 1;
+    table.rows_are_paths = false;
+    table.is_required = true;
+    table.description =
+        "[[altitude, speed, from], ...]: one or more rows, altitudes strictly increasing; speed and azimuth each "
+        "linear in altitude between rows, the first row's below it, no wind above the last.";
+    return BlockSpec{"wind", "a wind profile", "wind profiles",
+                     "flight: rotating_earth only: a horizontal wind in the local east/north frame at the vehicle's "
+                     "position; the air-relative velocity is then v_rel = v - omega x r - w.",
+                     {std::move(table)},
+                     {}, {}, {}};
+  }();
+  return spec;
+}
+
 const BlockSpec& attitude_block() {
   static const BlockSpec spec{
       "attitude", "an attitude program", "attitude programs",
@@ -550,6 +589,23 @@ const BlockSpec& environment_block() {
               .bounded(Bound::non_negative)
               .binds<&EnvironmentSettings::j2>()
               .of_3d(),
+          quantity("density_scale", Kind::dimensionless,
+                   "Multiplies the density of the atmosphere model (its pressure and speed of sound unchanged), in "
+                   "both flight models: a dispersion, e.g. --vary environment.density_scale=normal(1,0.05).")
+              .defaults_to(1.0)
+              .bounded(Bound::positive)
+              .binds<&EnvironmentSettings::density_scale>()
+              .omitted_while_default(),
+          block("wind", wind_block(), "flight: rotating_earth only: the wind profile, {table: [[altitude, speed, "
+                                      "from], ...]}; absent: no wind.")
+              .of_3d(),
+          quantity("wind_scale", Kind::dimensionless,
+                   "Multiplies the wind table's speeds: a dispersion, e.g. --vary "
+                   "environment.wind_scale=normal(1,0.2).")
+              .defaults_to(1.0)
+              .bounded(Bound::non_negative)
+              .binds<&EnvironmentSettings::wind_scale>()
+              .omitted_while_default(),
           model("atmosphere", atmosphere_choices(), {&exponential_atmosphere_block(), &table_atmosphere_block()},
                 "rally6: Table 1 of the report; vacuum: no air; us1976: the U.S. Standard Atmosphere 1976 (0-86 km, "
                 "isothermal above); or a mapping {model: exponential, density, scale_height} or {model: table, "
@@ -1387,6 +1443,20 @@ std::string BlockSpec::key_list() const {
   return out;
 }
 
+std::string row_keys(const BlockSpec& row) {
+  std::string out;
+  for (const FieldSpec& f : row.fields) out += (out.empty() ? "[" : ", ") + std::string(f.key);
+  return out + "]";
+}
+
+std::string row_units(const BlockSpec& row) {
+  std::string out;
+  for (std::size_t i = 0; i < row.fields.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == row.fields.size() ? " and " : ", ") + units::expected_text(row.fields[i].unit);
+  }
+  return out;
+}
+
 std::string expected_text(const BlockSpec& block) {
   return std::string(block.noun) + ": a mapping with keys " + block.key_list();
 }
@@ -1452,10 +1522,15 @@ std::string expected_text(const FieldSpec& field) {
       return fmt::format("a mapping from {} to {}", field.noun, expected_text(*field.block));
     case FieldType::boolean:
       return "true or false";
-    case FieldType::node_table:
-      return fmt::format("a list of {} or more [{}, {}] pairs: {} and {}", field.min_items, field.block->fields[0].key,
-                         field.block->fields[1].key, units::expected_text(field.block->fields[0].unit),
-                         units::expected_text(field.block->fields[1].unit));
+    case FieldType::node_table: {
+      const std::vector<FieldSpec>& row = field.block->fields;
+      if (row.size() == 2) {
+        return fmt::format("a list of {} or more [{}, {}] pairs: {} and {}", field.min_items, row[0].key, row[1].key,
+                           units::expected_text(row[0].unit), units::expected_text(row[1].unit));
+      }
+      return fmt::format("a list of {} or more {} rows, each {}", field.min_items, row_keys(*field.block),
+                         row_units(*field.block));
+    }
     case FieldType::model: {
       std::string out = "one of";
       for (std::size_t i = 0; i < field.choices.size(); ++i) out += (i ? ", " : " ") + std::string(field.choices[i]);

@@ -34,8 +34,9 @@ enum class FieldType {
                   // list or a mapping; at most one alternative of each shape
   boolean,        // true or false (YAML 1.2: not yes/no/on/off)
   model,          // one of `choices`, or a mapping whose `model` key names one of `variants`
-  node_table,     // a list of `min_items` or more [time, angle] pairs; `block` names the pair's two
-                  // fields (its first the time, its second the angle, the one a path names)
+  node_table,     // a list of `min_items` or more rows, each a list of one value per field of
+                  // `block`: [time, angle] attitude nodes (the angle the one a path names), or
+                  // [altitude, speed, from] wind rows (`rows_are_paths` false: no row is a path)
 };
 
 // Where a quantity's kind comes from. Most fields fix it; a target's guesses and tolerance (and
@@ -92,6 +93,12 @@ struct FieldSpec {
   // A key of the 3-D model: a planar mission's resolved file leaves it out while it holds its
   // default, so the files of planar missions read as they did before the 3-D model.
   bool three_d = false;
+  // Left out of every mission's resolved file while it holds its default (the dispersion
+  // scales), so the resolved files of missions without them read as before.
+  bool omitted_at_default = false;
+  // node_table: row N is the path PATH.N, naming its second value (attitude tables); false: the
+  // table's rows are no paths (the wind table, scaled by environment.wind_scale instead).
+  bool rows_are_paths = true;
 
   FieldSpec&& required() && {
     is_required = true;
@@ -115,6 +122,10 @@ struct FieldSpec {
   }
   FieldSpec&& of_3d() && {
     three_d = true;
+    return std::move(*this);
+  }
+  FieldSpec&& omitted_while_default() && {
+    omitted_at_default = true;
     return std::move(*this);
   }
   FieldSpec&& defaults_by(std::string_view words) && {
@@ -287,6 +298,10 @@ const FieldSpec* alternative_for(const FieldSpec& either, FieldType shape_of_val
 
 // What a field takes, for messages: "a time: a number in s or ...", "an integer from 1 to 1000000".
 std::string expected_text(const FieldSpec& field);
+// A table row's keys, "[altitude, speed, from]", and what each takes: "a length: ..., a speed:
+// ... and an angle: ..." (node_table fields).
+std::string row_keys(const BlockSpec& row);
+std::string row_units(const BlockSpec& row);
 // What a block takes: "a tilt window: a mapping with keys amplitude, start, duration".
 std::string expected_text(const BlockSpec& block);
 

@@ -57,8 +57,9 @@ Checked block(std::vector<std::pair<std::string, Checked>> members) {
 }
 
 // A 3-D key at its default, in a planar mission: left out, so planar files read as before.
+// A dispersion scale at its default, in any mission: left out likewise.
 bool left_out(const FieldSpec& f, double value, bool planar) {
-  return planar && f.three_d && f.default_number && value == *f.default_number;
+  return (f.omitted_at_default || (planar && f.three_d)) && f.default_number && value == *f.default_number;
 }
 
 // Every number the table binds in `block` (the settings struct of `spec`) that it has.
@@ -285,6 +286,13 @@ Checked launch(const LaunchSettings& s) {
 Checked environment(const EnvironmentSettings& env, bool planar) {
   Checked c = block({{"atmosphere", atmosphere(env)}, {"aerodynamics", aerodynamics(env)}});
   add_numbers(c, spec_of("environment"), &env, planar);
+  if (env.wind) {
+    std::vector<Checked> rows;
+    for (const WindRow& row : env.wind->rows) {
+      rows.push_back(list({number(row.altitude_m), number(row.speed_m_s), number(row.from_azimuth_rad)}));
+    }
+    c.members.emplace_back("wind", block({{"table", list(std::move(rows))}}));
+  }
   return c;
 }
 

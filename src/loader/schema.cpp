@@ -130,7 +130,7 @@ void write_field(JsonWriter& w, const FieldSpec& f) {
       w.key("type").value("array");
       w.key("minItems").value(f.min_items);
       w.key("items").begin_object();
-      w.key("type").value("array").key("minItems").value(2).key("maxItems").value(2);
+      w.key("type").value("array").key("minItems").value(f.block->fields.size()).key("maxItems").value(f.block->fields.size());
       w.key("items").begin_array();
       for (const FieldSpec& element : f.block->fields) {
         w.begin_object().key("description").value(element.description);

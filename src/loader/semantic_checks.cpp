@@ -24,6 +24,7 @@ class Checker {
   void run() {
     const BlockReader env = root_.block("environment");
     require_bounds(env, *mission_block().field("environment")->block, &m_.environment);
+    if (const Checked* wind = env.member("wind")) this->wind(*wind);
     double stage_start_s = 0.0;
     for (std::size_t i = 0; i < m_.stages.size(); ++i) {
       stage(i, stage_start_s);
@@ -138,6 +139,38 @@ class Checker {
     if (i > 0) staging_mass(i, r);
     if (s.tilt) tilt(r.block("tilt"), s, stage_start_s);
     if (s.attitude) attitude(r, s);
+  }
+
+  // environment.wind is the 3-D model's (the planar model has no east and north to blow in); its
+  // rows are what physics/wind.h interpolates: altitudes strictly increasing, speeds of 0 or
+  // more, azimuths within a turn either way (written as they are to be interpolated).
+  void wind(const Checked& wind) const {
+    if (planar()) {
+      fail_semantic(wind, "a wind in the planar model",
+                    "no wind, or flight: {model: rotating_earth}: a wind blows in the local east/north frame of the 3-D "
+                    "model");
+    }
+    const Checked& table = *wind.member("table");
+    for (std::size_t k = 0; k < table.items.size(); ++k) {
+      const Checked& row = table.items[k];
+      const Checked& speed = row.items.at(1);
+      if (!(speed.number >= 0.0)) {
+        fail_semantic(speed.place, row.path, row.written + " (a negative speed)",
+                      "a wind speed of 0 m/s or more (the azimuth it blows from gives its direction)");
+      }
+      const Checked& from = row.items.at(2);
+      if (!(std::fabs(from.number) <= 2.0 * M_PI)) {
+        fail_semantic(from.place, row.path, row.written + " (an azimuth beyond a full turn)",
+                      "an azimuth it blows from between -360 deg and 360 deg");
+      }
+      if (k == 0) continue;
+      const Checked& before = table.items[k - 1];
+      if (!(row.items.at(0).number > before.items.at(0).number)) {
+        fail_semantic(row.items[0].place, row.path,
+                      fmt::format("{} (not above row {}'s {})", row.written, k, before.items[0].written),
+                      fmt::format("row altitudes strictly increasing: an altitude above {}", before.items[0].written));
+      }
+    }
   }
 
   // Attitude tables steer the 3-D model's body axis, in place of tilt; their nodes' times are

@@ -306,8 +306,9 @@ class Walker {
     check_tag(at, path, here);
     if (!at.node.IsSequence()) fail(kShape, here, path, describe_node(at), expected_text(field));
     if (at.node.size() < field.min_items) {
+      const char* row = field.rows_are_paths ? "node" : "row";
       fail(kShape, here, path, at.node.size() == 0 ? std::string("an empty list")
-                                                : fmt::format("a list of {} node{}", at.node.size(), at.node.size() == 1 ? "" : "s"),
+                                                : fmt::format("a list of {} {}{}", at.node.size(), row, at.node.size() == 1 ? "" : "s"),
            expected_text(field));
     }
     Checked out = leaf(Checked::Type::list, path, here, "");
@@ -318,22 +319,26 @@ class Walker {
     return out;
   }
 
+  // One row of a node_table: a value per field of its block. An attitude node [time, angle] is the
+  // path of its angle, where a --set of it is taken; a wind row is no path.
   Checked node(const At& at, const FieldSpec& table, const std::string& path, const Place& fallback) {
     const Place here = place_of(at, fallback);
     check_tag(at, path, here);
-    const FieldSpec& time = table.block->fields[0];
-    const FieldSpec& angle = table.block->fields[1];
-    const std::string expected = fmt::format("a node [{}, {}]: {} and {}", time.key, angle.key,
-                                             units::expected_text(time.unit), units::expected_text(angle.unit));
+    const std::vector<FieldSpec>& fields = table.block->fields;
+    const std::string expected = fmt::format("{} {}: {}", table.rows_are_paths ? "a node" : "a row",
+                                             row_keys(*table.block), row_units(*table.block));
     if (!at.node.IsSequence()) fail(kShape, here, path, describe_node(at), expected);
-    if (at.node.size() != 2) fail(kShape, here, path, fmt::format("a list of {} values", at.node.size()), expected);
+    if (at.node.size() != fields.size()) fail(kShape, here, path, fmt::format("a list of {} values", at.node.size()), expected);
     Checked out = leaf(Checked::Type::list, path, here, "");
-    out.items.push_back(quantity(At{at.node[0], at.source}, time, path, here));
-    overrides_.offer(path);
-    if (auto o = overrides_.take(path)) {
-      out.items.push_back(quantity(At{o->node, o->source}, angle, path, o->source->whole()));
-    } else {
-      out.items.push_back(quantity(At{at.node[1], at.source}, angle, path, here));
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (table.rows_are_paths && i == 1) {
+        overrides_.offer(path);
+        if (auto o = overrides_.take(path)) {
+          out.items.push_back(quantity(At{o->node, o->source}, fields[i], path, o->source->whole()));
+          continue;
+        }
+      }
+      out.items.push_back(quantity(At{at.node[i], at.source}, fields[i], path, here));
     }
     out.written = written_list(out);
     return out;

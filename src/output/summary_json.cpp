@@ -102,6 +102,7 @@ void write_budget(JsonWriter& out, const LossBudget& budget) {
   out.key("steering_loss_km_s").value(budget.steering_loss_m_s / 1000.0);
   out.key("back_pressure_loss_km_s").value(budget.back_pressure_loss_m_s / 1000.0);
   if (budget.rotation_m_s) out.key("rotation_km_s").value(*budget.rotation_m_s / 1000.0);  // 3-D only
+  if (budget.wind_m_s) out.key("wind_km_s").value(*budget.wind_m_s / 1000.0);  // 3-D with a wind only
   out.key("burns").begin_array();
   for (const LossBudget::Burn& burn : budget.burns) {
     out.begin_object();

@@ -11,7 +11,7 @@ AtmosphereProfile atmosphere_profile(const EnvironmentSettings& environment, dou
     case AtmosphereModel::table: return table_atmosphere_profile(*environment.atmosphere_table, altitude_m);
     default: break;  // rally6, and every model without a temperature of its own
   }
-  const AtmosphereSample s = atmosphere(environment, altitude_m);
+  const AtmosphereSample s = model_atmosphere(environment, altitude_m);
   return ideal_gas_profile(s.pressure_pa, s.density_kg_m3);
 }
 

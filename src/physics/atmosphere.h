@@ -12,9 +12,9 @@
 
 namespace ascent {
 
-// The environment's model at geometric altitude h (its parameters from the environment too).
-// Inline: it is the right-hand side's first call, and rally6's arithmetic inlines with it.
-inline AtmosphereSample atmosphere(const EnvironmentSettings& environment, double altitude_m) {
+// The environment's model at geometric altitude h (its parameters from the environment too), as
+// the model defines it.
+inline AtmosphereSample model_atmosphere(const EnvironmentSettings& environment, double altitude_m) {
   switch (environment.atmosphere) {
     case AtmosphereModel::rally6: return rally6_atmosphere(altitude_m);
     case AtmosphereModel::vacuum: return vacuum_atmosphere();
@@ -26,8 +26,23 @@ inline AtmosphereSample atmosphere(const EnvironmentSettings& environment, doubl
   return vacuum_atmosphere();
 }
 
+// environment.density_scale applied to a model's sample: the density multiplied, the pressure and
+// the speed of sound (the model's, from its own p and rho) unchanged, as the contract's
+// "Dispersions" fixes it. At the default 1 the product is the density itself, bit for bit.
+inline AtmosphereSample scaled_density(AtmosphereSample sample, double density_scale) {
+  sample.density_kg_m3 *= density_scale;
+  return sample;
+}
+
+// What the flight flies at geometric altitude h: the model's air, its density scaled.
+// Inline: it is the right-hand side's first call, and rally6's arithmetic inlines with it.
+inline AtmosphereSample atmosphere(const EnvironmentSettings& environment, double altitude_m) {
+  return scaled_density(model_atmosphere(environment, altitude_m), environment.density_scale);
+}
+
 // The same with a temperature, for `ascent atmosphere`: the model's own where it has one
-// (us1976), else T = p / (rho R_air) (physics/atmosphere_profile.h); NaN in vacuum.
+// (us1976), else T = p / (rho R_air) (physics/atmosphere_profile.h); NaN in vacuum. The model as
+// defined: `ascent atmosphere` prints models, not a mission's dispersed density.
 AtmosphereProfile atmosphere_profile(const EnvironmentSettings& environment, double altitude_m);
 
 // The altitudes where the model's p, rho or c jump or kink (its slope jumps), ascending: where

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "physics/wind.h"
+
 namespace ascent {
 
 BudgetedState flight_derivative(const StageModel& stage, const EnvironmentSettings& environment, double t,
@@ -36,6 +38,10 @@ BudgetedEciState eci_budget_derivative(const StageModel& stage, const Environmen
   const Vec3 omega = earth_rate(environment);
   d.losses.gravity_m_s = -dot(along, gravity_m_s2(environment, x.state.position_m));
   d.losses.rotation_m_s = dot(along, cross(omega, cross(omega, x.state.position_m)));
+  if (flies_wind(environment)) {
+    const Vec3 w = wind_velocity_m_s(environment, x.state.position_m);
+    d.losses.wind_m_s = dot(along, cross(omega, w) + wind_rate_m_s2(environment, x.state.position_m, x.state.velocity_m_s));
+  }
   return d;
 }
 

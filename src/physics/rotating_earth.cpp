@@ -191,7 +191,10 @@ void eci_pitch_over(const EnvironmentSettings& environment, const LaunchFrame& f
   const Vec3 up = unit(x.position_m);
   const Vec3 downrange = unit(cross(frame.plane_normal, up));
   const Vec3 v_rel = speed * (std::cos(angle_rad) * downrange + std::sin(angle_rad) * up);
+  // v = v_rel + omega x r + w: the kick sets the air-relative velocity, wind included, so the
+  // gravity turn after it starts at psi = gamma in the launch plane as without a wind.
   x.velocity_m_s = v_rel + cross(earth_rate(environment), x.position_m);
+  if (flies_wind(environment)) x.velocity_m_s = x.velocity_m_s + wind_velocity_m_s(environment, x.position_m);
   x.vertical_rise = 0.0;
 }
 

@@ -6,7 +6,7 @@
 //   so the Earth-fixed frame is ECI at launch and turns by omega t. Local frame at r:
 //   u = r/|r|, e = unit(z x u), n = u x e.
 //   r' = v;  v' = -mu r/|r|^3 (+ J2) + (T b - D v_rel/|v_rel| + L w) / M,
-//   v_rel = v - omega x r; T of Eq. (6) at p(h), h = |r| - R; D = (C_D0 + C_DL a^2) q S;
+//   v_rel = v - omega x r - w (w: environment.wind, physics/wind.h); T of Eq. (6) at p(h), h = |r| - R; D = (C_D0 + C_DL a^2) q S;
 //   L = dC_L/da q S sin|a|; |a| = atan2(|b x v_rel|, b . v_rel); w the unit vector normal to v_rel
 //   in the plane of b and v_rel, toward b.
 //
@@ -23,6 +23,7 @@
 #include "physics/eci_state.h"
 #include "physics/forces.h"
 #include "physics/state.h"
+#include "physics/wind.h"
 #include "settings/mission_settings.h"
 
 namespace ascent {
@@ -49,9 +50,22 @@ LocalFrame local_frame(const Vec3& r);
 
 inline Vec3 earth_rate(const EnvironmentSettings& environment) { return {0.0, 0.0, environment.rotation_rate_rad_s}; }
 
-// v - omega x r: the velocity the air (turning with the Earth) sees.
-inline Vec3 air_velocity(const EnvironmentSettings& environment, const EciState& x) {
+// v - omega x r: the velocity relative to the ground, turning with the Earth.
+inline Vec3 ground_velocity(const EnvironmentSettings& environment, const EciState& x) {
   return x.velocity_m_s - cross(earth_rate(environment), x.position_m);
+}
+
+// v_rel = v - omega x r - w: the velocity relative to the air, which turns with the Earth and
+// moves with the wind w (physics/wind.h) over it. This one function is the contract's v_rel
+// everywhere the 3-D model reads it, so a wind acts on all of them alike: the aerodynamics (q,
+// Mach, alpha, drag and lift), the steering (the tilt and the gravity turn fly along v_rel's
+// part in the launch plane), the flight loops' view (speed, psi, so the Mach events) and the
+// outputs (speed, flight_path_angle, heading), the pitch-over (it sets v_rel), the launch
+// branch (v_rel = 0) and the loss budget (taken along v_rel). Without a wind (none blowing,
+// physics/wind.h) it is v - omega x r bit for bit, the flight of a mission without one.
+inline Vec3 air_velocity(const EnvironmentSettings& environment, const EciState& x) {
+  if (!environment.wind) return ground_velocity(environment, x);
+  return ground_velocity(environment, x) - wind_velocity_m_s(environment, x.position_m);
 }
 
 // At rest on the pad: r0 = R u0, v0 = omega x r0, the vertical rise ahead.

@@ -49,6 +49,21 @@ struct StageSettings {
   std::optional<AttitudeSettings> attitude;  // rotating_earth only; never with `tilt`
 };
 
+// One row of environment.wind's table: at this geometric altitude, a horizontal wind of this
+// speed blowing FROM this azimuth (from north through east: the meteorological convention).
+struct WindRow {
+  double altitude_m = 0.0;
+  double speed_m_s = 0.0;
+  double from_azimuth_rad = 0.0;
+};
+
+// environment.wind (3-D only): rows strictly increasing in altitude, at least one; speed and
+// azimuth each linear in altitude between rows (angles as written, no wrapping, as the attitude
+// tables), the first row's values below it and no wind above the last (physics/wind.h).
+struct WindSettings {
+  std::vector<WindRow> rows;
+};
+
 enum class AtmosphereModel { rally6, vacuum, us1976, exponential, table };
 enum class AerodynamicsModel { rally6, none, constant, table };
 
@@ -68,6 +83,12 @@ struct EnvironmentSettings {
   ConstantAerodynamicsSettings constant_aerodynamics;               // AerodynamicsModel::constant
   std::shared_ptr<const AerodynamicsTableSettings> aerodynamics_table;  // AerodynamicsModel::table
   std::string aerodynamics_table_file;
+  // Dispersions (the contract's "Dispersions and Monte Carlo statistics"): the density of every
+  // atmosphere model is multiplied by density_scale (p and c unchanged); the wind table's speed
+  // by wind_scale. Both are number paths, so a sweep disperses them. No wind: none is flown.
+  double density_scale = 1.0;
+  std::shared_ptr<const WindSettings> wind;  // shared, as the tables above: absent, no wind
+  double wind_scale = 1.0;
 };
 
 enum class IntegratorMethod { rk4, dopri5 };

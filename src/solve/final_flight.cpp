@@ -10,6 +10,7 @@
 #include "physics/forces.h"
 #include "physics/loss_budget.h"
 #include "physics/state.h"
+#include "physics/wind.h"
 #include "settings/staging_mass.h"
 #include "solve/flight_failure.h"
 #include "solve/flight_loads.h"
@@ -169,6 +170,7 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   summary.final = stage_ends[last];
   summary.budget = loss_budget(stages, losses);
   if (mission.flight.model == FlightModel::rotating_earth) summary.budget->rotation_m_s = losses.rotation_m_s;
+  if (flies_wind(mission.environment)) summary.budget->wind_m_s = losses.wind_m_s;  // else no key: as before
   summary.events = events;
   summary.injections = launch_site_injections(mission, summary);
   add_stage_orbits(mission, summary);

@@ -63,6 +63,9 @@ struct LossBudget {
   // 3-D only: the centrifugal term, the integral of v_rel . (omega x (omega x r)), so the budget
   // closes on the air-relative speed (the Coriolis force does no work on v_rel).
   std::optional<double> rotation_m_s;
+  // 3-D with a wind: the integral of v_rel . (omega x w + dw/dt), the wind's own change along
+  // the flight, so the budget still closes on the air-relative speed.
+  std::optional<double> wind_m_s;
   double integrated_ideal_m_s = 0.0;  // the integral of T_vac / M: equals the sum to the RK4 error
   struct Burn {
     std::string stage;

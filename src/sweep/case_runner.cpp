@@ -18,6 +18,7 @@ CaseRunner::CaseRunner(const MissionSettings& base, const SweepPlan& plan, const
   };
   // A row needs the final state only: no trajectory rows, budget or events (the same states).
   observers_.final_flight_details = false;
+  outcome_.orbit_columns = has_orbit_columns(base_);
 }
 
 const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
@@ -52,6 +53,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
     }
     result_values(summary, mission_, outcome_.target_values);
     outcome_.final = *summary.final;
+    if (outcome_.orbit_columns) orbit_values(summary, outcome_);
     outcome_.ok = true;
   } catch (const CaseAbandoned&) {
     throw;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "output/csv_number.h"
+#include "output/degrees_output.h"
 
 namespace ascent::sweep {
 
@@ -41,6 +42,18 @@ void result_values(const Summary& summary, const MissionSettings& mission, std::
   values.resize(result_value_columns(mission), std::nan(""));
 }
 
+void orbit_values(const Summary& summary, CaseOutcome& outcome) {
+  outcome.inertial_speed_m_s = summary.final ? summary.final->inertial_speed_m_s : StateRecord::none;
+  if (summary.injections.empty()) {
+    outcome.perigee_altitude_m = outcome.apogee_altitude_m = outcome.inclination_rad = StateRecord::none;
+    return;
+  }
+  const Injection& orbit = summary.injections.front();  // the 3-D model's one: flown, not corrected
+  outcome.perigee_altitude_m = orbit.perigee_altitude_m;
+  outcome.apogee_altitude_m = orbit.apogee_altitude_m;
+  outcome.inclination_rad = orbit.inclination_rad;
+}
+
 std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& plan) {
   std::string header = "case";
   for (const VarySpec& column : plan.columns) {
@@ -64,7 +77,11 @@ std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& pl
     }
   }
   header += ",final_time_s,final_speed_km_s,final_flight_path_angle_rad,final_altitude_km,final_range_km";
-  header += ",final_mass_kg\n";  // the extras
+  header += ",final_mass_kg";  // the extras
+  if (has_orbit_columns(mission)) {
+    header += ",final_inertial_speed_km_s,final_perigee_altitude_km,final_apogee_altitude_km,final_inclination_deg";
+  }
+  header += '\n';
   return header;
 }
 
@@ -77,9 +94,15 @@ void append_sweep_row(std::string& out, std::uint64_t case_number, const std::ve
   if (outcome.ok) {
     for (double value : outcome.target_values) append_csv_number(out, value);
     append_csv_state(out, outcome.final);
+    if (outcome.orbit_columns) {
+      append_csv_number(out, outcome.inertial_speed_m_s / 1000.0);
+      append_csv_number(out, outcome.perigee_altitude_m / 1000.0);
+      append_csv_number(out, outcome.apogee_altitude_m / 1000.0);
+      append_csv_number(out, degrees_for_output(outcome.inclination_rad));  // as summary.json writes it
+    }
   } else {
-    // Every value column empty: the targets', the five final ones and the extra.
-    out.append(target_count + 6, ',');
+    // Every value column empty: the targets', the five final ones, the extra and the orbit's.
+    out.append(target_count + 6 + (outcome.orbit_columns ? 4 : 0), ',');
   }
   out.push_back('\n');
 }

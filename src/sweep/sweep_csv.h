@@ -1,7 +1,9 @@
 // The rows of `ascent sweep`, as the contract fixes them: `case`, one column per --vary path (SI),
 // `status`, `reason`, `target1_value`, ... (an optimise mission: `objective_value`, then one
 // `value_PATH` per variable, SI), then final_time_s, final_speed_km_s,
-// final_flight_path_angle_rad, final_altitude_km, final_range_km, then the extras (final_mass_kg).
+// final_flight_path_angle_rad, final_altitude_km, final_range_km, then the extras (final_mass_kg;
+// a 3-D mission's row then the orbit of its final state: final_inertial_speed_km_s,
+// final_perigee_altitude_km, final_apogee_altitude_km, final_inclination_deg).
 // RFC 4180 quoting (a field with a comma, a quote or a line break is quoted, quotes doubled),
 // numbers shortest round-trip via fmt `{}` (C locale), non-finite numbers as empty fields, LF line
 // ends like every CSV ascent writes. A failed row leaves its value columns empty.
@@ -27,7 +29,23 @@ struct CaseOutcome {
   // then each variable's (result_values()).
   std::vector<double> target_values;
   StateRecord final;  // when ok
+  // A 3-D mission's rows carry the orbit columns (empty when the case failed); planar rows none.
+  bool orbit_columns = false;
+  // When ok and orbit_columns: the final state's inertial speed and flown orbit (the summary's
+  // injection), NaN where undefined (an escape's apogee, a radial state's inclination).
+  double inertial_speed_m_s = StateRecord::none;
+  double perigee_altitude_m = StateRecord::none;
+  double apogee_altitude_m = StateRecord::none;
+  double inclination_rad = StateRecord::none;
 };
+
+// Whether `mission`'s rows have the orbit columns: the 3-D model's.
+inline bool has_orbit_columns(const MissionSettings& mission) {
+  return mission.flight.model == FlightModel::rotating_earth;
+}
+
+// The orbit columns' values of an ok case, from its summary (NaN where it has no injection).
+void orbit_values(const Summary& summary, CaseOutcome& outcome);
 
 // The result's value columns: one per target, or one per path of a target that varies a list
 // (target1_value_1, target1_value_2, ...); for an optimise mission one for the objective and one
