@@ -31,7 +31,8 @@ Exit 1 also when the flight fails physically (below the ground, the integrator g
 for a usage error, a mission whose mass runs out (an input error for ascent too) or one outside
 the subset, saying which feature. The subset: the
 rotating_earth model over a spherical Earth (j2 0), any rotation rate; atmospheres exponential and
-vacuum; aerodynamics constant and none; stages of motion in the stage form (no vehicle block)
+vacuum, with environment.density_scale; environment.wind and wind_scale (the steps are not ended
+at the table's rows: DOP853's error control takes the kinks); aerodynamics constant and none; stages of motion in the stage form (no vehicle block)
 with constant mass flow and Eq. (6) thrust at any thrust ratio; steering by `attitude` tables,
 or none at all (b = u in the vertical rise before the first stage with attitude, b along v_p
 after it); launch at rest on the pad. Not flown: the planar model, J2, the rally6, us1976 and
@@ -165,6 +166,18 @@ def read_mission(path):
     else:
         name = atmosphere.get("model") if isinstance(atmosphere, dict) else atmosphere
         unsupported(f"atmosphere {name!r} (only exponential and vacuum)")
+    # The contract's dispersions: the density multiplied (p and c unchanged), and a wind table of
+    # [altitude, speed, the azimuth it blows FROM], speed and azimuth linear in altitude between
+    # rows, the first row's below it, none above the last, times wind_scale.
+    if "rho0" in env:  # else the atmosphere is outside the subset, and said so above
+        env["rho0"] *= float(raw_env.get("density_scale", 1))
+    env["wind"] = []
+    if raw_env.get("wind") is not None:
+        for k, row in enumerate(raw_env["wind"]["table"]):
+            where = f"environment.wind.table.{k + 1}"
+            env["wind"].append((quantity(row[0], "length", where), quantity(row[1], "speed", where),
+                                quantity(row[2], "angle", where)))
+    env["wind_scale"] = float(raw_env.get("wind_scale", 1))
 
     aero = raw_env.get("aerodynamics", "rally6")
     if aero == "none":
@@ -258,6 +271,7 @@ class Flight:
         self.omega = np.array([0.0, 0.0, env["rotation_rate"]])
         self.rho0, self.H = env["rho0"], env["scale_height"]
         self.cd, self.cl_alpha = env["cd"], env["lift_slope"]
+        self.wind_rows, self.wind_scale = env["wind"], env["wind_scale"]
         site = mission["launch"]
         self.u0 = up_at(site["latitude"], site["longitude"])
         _, e0, n0 = local_frame(self.u0)
@@ -271,6 +285,22 @@ class Flight:
             return 0.0, 0.0
         decay = math.exp(-h / self.H)
         return self.rho0 * decay, self.p_sl * decay
+
+    def wind(self, r):
+        """The wind's velocity at r: blowing FROM azimuth a, so toward a + 180 deg."""
+        rows = self.wind_rows
+        h = np.linalg.norm(r) - self.R
+        if not rows or h > rows[-1][0]:
+            return np.zeros(3)
+        if h <= rows[0][0]:
+            speed, azimuth = rows[0][1], rows[0][2]
+        else:
+            k = next(i for i in range(1, len(rows)) if h <= rows[i][0])
+            f = (h - rows[k - 1][0]) / (rows[k][0] - rows[k - 1][0])
+            speed = rows[k - 1][1] + f * (rows[k][1] - rows[k - 1][1])
+            azimuth = rows[k - 1][2] + f * (rows[k][2] - rows[k - 1][2])
+        _, e, n = local_frame(r)
+        return -self.wind_scale * speed * (math.sin(azimuth) * e + math.cos(azimuth) * n)
 
     def body_axis(self, index, stage, tau, r, v_rel):
         u, e, n = local_frame(r)
@@ -292,7 +322,7 @@ class Flight:
         x = stage["thrust_ratio"]
         thrust = stage["vacuum_thrust"] * (1.0 - (x - 1.0) / x * p / self.p_sl) if stage["vacuum_thrust"] else 0.0
         mass = stage["initial_mass"] - stage["mass_flow"] * tau
-        v_rel = v - np.cross(self.omega, r)
+        v_rel = v - np.cross(self.omega, r) - self.wind(r)
         b = self.body_axis(index, stage, tau, r, v_rel)
         force = thrust * b
         speed = np.linalg.norm(v_rel)
@@ -356,7 +386,7 @@ class Flight:
     def describe(self, end):
         r, v, t = end["r"], end["v"], end["time_s"]
         u, e, n = local_frame(r)
-        v_rel = v - np.cross(self.omega, r)
+        v_rel = v - np.cross(self.omega, r) - self.wind(r)  # air-relative: the wind's too
         speed = np.linalg.norm(v_rel)
         horizontal = v_rel - np.dot(v_rel, u) * u
         psi = math.atan2(np.dot(u, v_rel), np.linalg.norm(np.cross(u, v_rel))) if speed > 0 else math.pi / 2
@@ -389,7 +419,7 @@ class Flight:
         beta = math.radians(s["heading_deg"] if s["heading_deg"] is not None else 0.0)
         v_rel = s["speed_km_s"] * 1000.0 * (math.cos(psi) * (math.sin(beta) * e + math.cos(beta) * n)
                                             + math.sin(psi) * u)
-        return r, v_rel + np.cross(self.omega, r)
+        return r, v_rel + np.cross(self.omega, r) + self.wind(r)
 
 
 def orbit_elements(r, v, mu):

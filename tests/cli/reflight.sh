@@ -56,6 +56,24 @@ run orbit_guess "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/guess/mission-resolved.yaml
 expect_status orbit_guess 1
 expect_out_contains orbit_guess "orbit: DOES NOT HOLD"
 
+# The dispersions (the contract's "Dispersions and Monte Carlo statistics"): the optimum flown
+# through a westerly jet stream with the density 4 % up, which the script implements on its own
+# (v_rel = v - omega x r - w, w from the table in the local east/north frame). It must agree to
+# 1e-8 (measured: 2.4e-10 on the last burn's altitude, 1e-11 in ECI); the same flight without the
+# wind disagrees (2.7e-2), so the wind is seen.
+sed -e '/^expect:/,$d' -e 's/^  j2: 0$/  j2: 0\n  density_scale: 1.04\n  wind:\n    table: [[0 km, 0 m\/s, 270 deg], [12 km, 40 m\/s, 260 deg], [30 km, 10 m\/s, 250 deg], [50 km, 0 m\/s, 250 deg]]/' \
+  "$SCRATCH/delta/mission-resolved.yaml" > "$SCRATCH/windy.yaml"
+grep -q "^  wind:" "$SCRATCH/windy.yaml" || fail "the wind was not written into windy.yaml"
+run solve_windy "$ASCENT" solve "$SCRATCH/windy.yaml" --out "$SCRATCH/windy"
+expect_status solve_windy 0
+run windy "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/windy.yaml" --summary "$SCRATCH/windy/summary.json" --tolerance 1e-8
+expect_status windy 0
+expect_out_contains windy "summary: agrees"
+sed -e '/^  wind:$/,+1d' "$SCRATCH/windy.yaml" > "$SCRATCH/calm.yaml"
+run calm "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/calm.yaml" --summary "$SCRATCH/windy/summary.json" --tolerance 1e-8
+expect_status calm 1
+expect_out_contains calm "summary: DISAGREES"
+
 # Outside the subset: exit 2, naming the feature.
 run solve_tilt "$ASCENT" solve missions/rotating-earth/cape-canaveral-due-east.yaml --out "$SCRATCH/cape"
 expect_status solve_tilt 0
