@@ -33,13 +33,14 @@ for a usage error, a mission whose mass runs out (an input error for ascent too)
 the subset, saying which feature. The subset: the
 rotating_earth model over a spherical Earth (j2 0), any rotation rate; atmospheres rally6 (Table 1
 as the reference page /work/shared/reference/rally6-appendix-d.md reads it, Eq. (15)), exponential
-and vacuum; aerodynamics rally6 (Eq. (10)-(12), the reference page's readings), constant and none;
+and vacuum, each with environment.density_scale; environment.wind and wind_scale (the steps are
+not ended at the table's rows: DOP853's error control takes the kinks); aerodynamics rally6 (Eq. (10)-(12), the reference page's readings), constant and none;
 stages of motion in the stage form (no vehicle block) with constant mass flow and Eq. (6) thrust
 at any thrust ratio; steering by `attitude` tables and by the tilt windows of Eq. (18) in the
 launch plane; the vertical rise until the first of the first tilt window, launch.pitch_over (by
 time or by altitude, located as an event) and the first stage with attitude; launch at rest on
-the pad. Not flown: the planar model, J2, the us1976 and table atmospheres and aerodynamics, wind
-and density scales, guidance, a vehicle block, targets and optimize blocks (fly the resolved
+the pad. Not flown: the planar model, J2, the us1976 and table atmospheres and aerodynamics,
+guidance, a vehicle block, targets and optimize blocks (fly the resolved
 mission instead).
 
 Beside the state it integrates the loss budget of the contract ("the loss budget in 3-D gains
@@ -174,9 +175,6 @@ def read_mission(path):
             env[key] = quantity(raw_env[key], kind, f"environment.{key}")
     if float(raw_env.get("j2", 0) or 0) != 0.0:
         unsupported("environment.j2 other than 0 (a spherical gravity field only)")
-    for key in ("wind", "density_scale", "wind_scale"):
-        if raw_env.get(key) is not None and not (key != "wind" and float(raw_env[key]) == 1.0):
-            unsupported(f"environment.{key}")
 
     atmosphere = raw_env.get("atmosphere", "rally6")
     env["rally6_atmosphere"] = atmosphere == "rally6"
@@ -191,6 +189,17 @@ def read_mission(path):
     else:
         name = atmosphere.get("model") if isinstance(atmosphere, dict) else atmosphere
         unsupported(f"atmosphere {name!r} (only exponential and vacuum)")
+    # The contract's dispersions: the density multiplied (p and c unchanged), and a wind table of
+    # [altitude, speed, the azimuth it blows FROM], speed and azimuth linear in altitude between
+    # rows, the first row's below it, none above the last, times wind_scale.
+    env["density_scale"] = float(raw_env.get("density_scale", 1))
+    env["wind"] = []
+    if raw_env.get("wind") is not None:
+        for k, row in enumerate(raw_env["wind"]["table"]):
+            where = f"environment.wind.table.{k + 1}"
+            env["wind"].append((quantity(row[0], "length", where), quantity(row[1], "speed", where),
+                                quantity(row[2], "angle", where)))
+    env["wind_scale"] = float(raw_env.get("wind_scale", 1))
 
     aero = raw_env.get("aerodynamics", "rally6")
     env["rally6_aerodynamics"] = aero == "rally6"
@@ -346,6 +355,7 @@ class Flight:
         self.p_sl = env["sea_level_pressure"]
         self.omega = np.array([0.0, 0.0, env["rotation_rate"]])
         self.rho0, self.H = env["rho0"], env["scale_height"]
+        self.wind_rows, self.wind_scale = env["wind"], env["wind_scale"]
         site = mission["launch"]
         self.u0 = up_at(site["latitude"], site["longitude"])
         _, e0, n0 = local_frame(self.u0)
@@ -366,7 +376,8 @@ class Flight:
         self.rising = True
 
     def atmosphere(self, h):
-        """rho, p, speed of sound (c = sqrt(1.4 p / rho), Eq. (14); None in a vacuum)."""
+        """rho, p, speed of sound (c = sqrt(1.4 p / rho), Eq. (14); None in a vacuum). The
+        contract's density_scale multiplies rho only: p and c are the model's."""
         if self.env["rally6_atmosphere"]:
             rho, p = rally6_atmosphere(h)
         elif self.rho0 == 0.0:
@@ -374,7 +385,8 @@ class Flight:
         else:
             decay = math.exp(-h / self.H)
             rho, p = self.rho0 * decay, self.p_sl * decay
-        return rho, p, (math.sqrt(1.4 * p / rho) if rho > 0.0 else None)
+        sound = math.sqrt(1.4 * p / rho) if rho > 0.0 else None
+        return rho * self.env["density_scale"], p, sound
 
     def coefficients(self, mach):
         if self.env["rally6_aerodynamics"]:
@@ -388,6 +400,22 @@ class Flight:
         if self.rise_end is None:
             return True
         return (index, tau) <= self.rise_end
+
+    def wind(self, r):
+        """The wind's velocity at r: blowing FROM azimuth a, so toward a + 180 deg."""
+        rows = self.wind_rows
+        h = np.linalg.norm(r) - self.R
+        if not rows or h > rows[-1][0]:
+            return np.zeros(3)
+        if h <= rows[0][0]:
+            speed, azimuth = rows[0][1], rows[0][2]
+        else:
+            k = next(i for i in range(1, len(rows)) if h <= rows[i][0])
+            f = (h - rows[k - 1][0]) / (rows[k][0] - rows[k - 1][0])
+            speed = rows[k - 1][1] + f * (rows[k][1] - rows[k - 1][1])
+            azimuth = rows[k - 1][2] + f * (rows[k][2] - rows[k - 1][2])
+        _, e, n = local_frame(r)
+        return -self.wind_scale * speed * (math.sin(azimuth) * e + math.cos(azimuth) * n)
 
     def body_axis(self, index, stage, tau, r, v_rel):
         u, e, n = local_frame(r)
@@ -418,7 +446,7 @@ class Flight:
         x = stage["thrust_ratio"]
         thrust = stage["vacuum_thrust"] * (1.0 - (x - 1.0) / x * p / self.p_sl)  # Eq. (6)
         mass = stage["initial_mass"] - stage["mass_flow"] * tau
-        v_rel = v - np.cross(self.omega, r)
+        v_rel = v - np.cross(self.omega, r) - self.wind(r)
         b = self.body_axis(index, stage, tau, r, v_rel)
         force = thrust * b
         speed = np.linalg.norm(v_rel)
@@ -541,7 +569,7 @@ class Flight:
     def describe(self, end):
         r, v, t = end["r"], end["v"], end["time_s"]
         u, e, n = local_frame(r)
-        v_rel = v - np.cross(self.omega, r)
+        v_rel = v - np.cross(self.omega, r) - self.wind(r)  # air-relative: the wind's too
         speed = np.linalg.norm(v_rel)
         horizontal = v_rel - np.dot(v_rel, u) * u
         psi = math.atan2(np.dot(u, v_rel), np.linalg.norm(np.cross(u, v_rel))) if speed > 0 else math.pi / 2
@@ -574,7 +602,7 @@ class Flight:
         beta = math.radians(s["heading_deg"] if s["heading_deg"] is not None else 0.0)
         v_rel = s["speed_km_s"] * 1000.0 * (math.cos(psi) * (math.sin(beta) * e + math.cos(beta) * n)
                                             + math.sin(psi) * u)
-        return r, v_rel + np.cross(self.omega, r)
+        return r, v_rel + np.cross(self.omega, r) + self.wind(r)
 
 
 def orbit_elements(r, v, mu):
