@@ -19,6 +19,8 @@ const char* termination_name(Termination termination) {
     case Termination::capability_not_bracketed: return "capability_not_bracketed";
     case Termination::infeasible: return "infeasible";
     case Termination::not_optimal: return "not_optimal";
+    case Termination::guidance_propellant: return "guidance_propellant";
+    case Termination::guidance_failed: return "guidance_failed";
   }
   return "unknown";
 }

@@ -21,6 +21,8 @@ enum class Termination {
   capability_not_bracketed,  // the capability bracket's lower payload misses the goal, or its upper one reaches it
   infeasible,              // an optimisation found no point that meets every constraint within its tolerance
   not_optimal,             // an optimisation stopped (its evaluation limit, the solver's failure) short of an optimum
+  guidance_propellant,     // the last guided burn burned out before the time to go reached zero
+  guidance_failed,         // closed-loop guidance did not converge, or its target plane is out of reach
 };
 
 // "ok", "ground_impact", ...: the stable machine-readable name written into summary.json.

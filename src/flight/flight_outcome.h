@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "base/termination.h"
 #include "physics/eci_state.h"
@@ -17,6 +18,19 @@ struct IntegrationCounts {
   std::size_t events = 0;           // state events landed on (layer edges, branch points, pitch-over)
 };
 
+// What a guided flight reports: the summary's `guidance` block and a failure's reason.
+struct GuidanceOutcome {
+  bool flown = false;        // guidance ran (its first cycle was reached)
+  bool cut_off = false;      // the time to go reached zero
+  std::size_t cutoff_stage = 0;
+  double cutoff_time_s = 0.0;      // from launch
+  double cutoff_stage_time_s = 0.0;
+  int cycles = 0;
+  double propellant_remaining_kg = 0.0;
+  double velocity_to_go_m_s = 0.0;  // at a burn-out
+  std::string failure;             // guidance_failed's reason
+};
+
 struct FlightOutcome {
   Termination termination = Termination::ok;
   std::size_t stage_index = 0;  // where it ended: the last stage flown, or where it failed
@@ -25,6 +39,7 @@ struct FlightOutcome {
                                 // (in 3-D its planar view: air-relative speed and psi, altitude)
   EciState eci;                 // 3-D: the state itself there
   IntegrationCounts counts;
+  GuidanceOutcome guidance;     // a guided flight's cutoff, or why guidance failed
 };
 
 // An observer that sees nothing: trial flights use it, so they cost only the integration.

@@ -61,6 +61,17 @@ bool same_model(const StageModel& a, const StageModel& b) {
          same_nodes(a.attitude.heading, b.attitude.heading) && same_bits(a.vertical_until_s, b.vertical_until_s);
 }
 
+bool burns(const StageSettings& s) { return s.vacuum_thrust_n > 0.0 && s.mass_flow_kg_s > 0.0; }
+
+// The guided stages as stated: the settings' thrust and flow, not the flown (thrust_scale).
+void write_guided_stages(PlannedGuidance& g, const std::vector<StageSettings>& stages) {
+  g.stated.clear();
+  for (std::size_t i = g.first; i < g.end; ++i) {
+    const StageSettings& s = stages[i];
+    g.stated.push_back({s.vacuum_thrust_n, s.vacuum_thrust_n / s.mass_flow_kg_s, s.initial_mass_kg, s.duration_s});
+  }
+}
+
 }  // namespace
 
 FlightPlan make_flight_plan(const EnvironmentSettings& environment, const std::vector<StageSettings>& stages) {
@@ -88,12 +99,27 @@ FlightPlan make_flight_plan(const MissionSettings& mission, const std::vector<St
   const bool report_mesh = plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events;
   const bool listing = report_mesh && plan.environment.atmosphere == AtmosphereModel::rally6;
   for (PlannedStage& stage : plan.stages) stage.model.listing_launch_thrust = listing;
+  if (plan.model == FlightModel::rotating_earth && mission.guidance) {
+    const GuidanceSettings& g = *mission.guidance;
+    PlannedGuidance p;
+    p.perigee_radius_m = mission.environment.earth_radius_m + g.target.perigee_altitude_m;
+    p.apogee_radius_m = mission.environment.earth_radius_m + g.target.apogee_altitude_m;
+    p.has_inclination = g.target.inclination_rad.has_value();
+    p.inclination_rad = g.target.inclination_rad.value_or(0.0);
+    p.cycle_s = g.cycle_s;
+    p.first = p.end = g.from_index;
+    for (std::size_t i = p.first; i < stages.size(); ++i)
+      if (burns(stages[i])) p.end = i + 1;
+    write_guided_stages(p, stages);
+    plan.guidance = std::move(p);
+  }
   return plan;
 }
 
 void rewrite_stages(FlightPlan& plan, const std::vector<StageSettings>& stages) {
   if (stages.size() != plan.stages.size()) throw std::invalid_argument("rewrite_stages: the stage count changed");
   write_stages(plan.stages, stages);
+  if (plan.guidance) write_guided_stages(*plan.guidance, stages);
 }
 
 bool same_stages(const std::vector<PlannedStage>& a, const std::vector<PlannedStage>& b) {

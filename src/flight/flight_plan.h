@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "guidance/upfg.h"
 #include "physics/forces.h"
 #include "physics/rotating_earth.h"
 #include "settings/mission_settings.h"
@@ -19,6 +20,19 @@ struct PlannedStage {
   int intervals = 1;          // NI
 };
 
+// Closed-loop guidance as the flight needs it: the target, the cycle, the guided stages
+// [first, end) and each one as stated (what guidance knows: thrust, exhaust speed, mass,
+// duration; flight/guided_stage.h).
+struct PlannedGuidance {
+  double perigee_radius_m = 0.0, apogee_radius_m = 0.0;
+  bool has_inclination = false;
+  double inclination_rad = 0.0;
+  double cycle_s = 1.0;
+  std::size_t first = 0, end = 0;
+  std::vector<UpfgBurn> stated;  // one per guided stage, first..end-1
+  bool guides(std::size_t i) const { return i >= first && i < end; }
+};
+
 struct FlightPlan {
   FlightModel model = FlightModel::planar;
   LaunchFrame frame;  // rotating_earth: the pad and the launch plane
@@ -26,6 +40,7 @@ struct FlightPlan {
   IntegratorSettings integrator;             // default: the report's RK4 mesh
   std::optional<PitchOverSettings> pitch_over;  // launch.pitch_over
   std::vector<PlannedStage> stages;
+  std::optional<PlannedGuidance> guidance;  // rotating_earth with a guidance block
 };
 
 // The report's flight: RK4 on each stage's mesh, no pitch-over.

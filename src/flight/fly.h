@@ -30,7 +30,8 @@ template <class X, class Observer>
 FlightOutcome fly_stages(const FlightPlan& plan, std::size_t first, std::size_t last, const X& start,
                          Observer&& observe, X* end = nullptr) {
   if (fails_to_lift_off(plan, first, start)) return no_lift_off(plan, first, start);
-  if (plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events) {
+  // Guidance lands its cutoff as an event: the loops that do (flight/fly_with_events.h).
+  if (plan.integrator.method == IntegratorMethod::rk4 && !plan.integrator.split_at_events && !plan.guidance) {
     if constexpr (std::is_same_v<X, State>) {
       if (flies_report_models(plan)) return fly_on_mesh(plan, first, last, start, observe, end, Rally6PlanarDerivative{});
     }

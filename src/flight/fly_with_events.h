@@ -26,12 +26,15 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "flight/apex.h"
 #include "flight/discontinuities.h"
 #include "flight/flight_outcome.h"
 #include "flight/flight_plan.h"
+#include "flight/guided_stage.h"
 #include "flight/pitch_over.h"
 #include "integrate/dopri5.h"
 #include "integrate/rk4_events.h"
@@ -77,8 +80,23 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
     outcome.counts.rejected_steps = dopri5.stats().rejected_steps;
     outcome.counts.events = dopri5.stats().events_located + rk4.stats().events_located;
   };
+  GuidedStages guided(plan);
+  double shift_s = 0.0;   // a guided flight's later stages start where the cutoff left them
+  bool cut_off = false;
+  // Rows: an observer that takes the stage's model and the time to go (a guided flight's rows,
+  // solve/final_flight.cpp) gets them; any other sees (stage, stage time, time, state).
+  const auto emit = [&](std::size_t i, double st, double time_s, const X& at, const StageModel& m, double tgo) {
+    if constexpr (std::is_invocable_v<Observer&, std::size_t, double, double, const X&, const StageModel&, double>) {
+      observe(i, st, time_s, at, m, tgo);
+    } else {
+      (void)m;
+      (void)tgo;
+      observe(i, st, time_s, at);
+    }
+  };
   const auto fail = [&](Termination termination, double time_s, const X& at) {
     count();
+    outcome.guidance = guided.outcome();
     outcome.termination = termination;
     outcome.time_s = time_s;
     outcome.state = flight_view(plan, at);
@@ -88,12 +106,23 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
 
   for (std::size_t i = first; i <= last; ++i) {
     const PlannedStage& stage = plan.stages[i];
-    const double t0 = stage.start_time_s;
+    const bool guides = plan.guidance && plan.guidance->guides(i);
+    if (guides && cut_off) continue;  // a guided burn after the cutoff is not flown
+    const double t0 = stage.start_time_s + shift_s;
     const double h = stage.duration_s / stage.intervals;
+    StageModel guided_model;
+    const StageModel* model = &stage.model;
+    if (guides) {
+      guided_model = stage.model;
+      model = &guided_model;
+      guided.set_stage_start(i, t0);
+      if (guided.active()) guided.steer(i, guided_model);
+    }
+    const auto time_to_go = [&](double time_s) { return guides ? guided.time_to_go_s(time_s) : std::nan(""); };
     outcome.stage_index = i;
     outcome.time_s = t0;
-    observe(i, 0.0, t0, x);
-    if (pitch_over_if_due(plan, t0, x)) observe(i, 0.0, t0, x);
+    emit(i, 0.0, t0, x, *model, time_to_go(t0));
+    if (pitch_over_if_due(plan, t0, x)) emit(i, 0.0, t0, x, *model, time_to_go(t0));
     end_vertical_rise_if_due(stage.model, 0.0, x);
 
     // Mass runs out within the stage: fly to the last mesh point before it, as the RK4 mesh does.
@@ -114,10 +143,10 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
     const double pitch_cut = pending && plan.pitch_over->time_s ? *plan.pitch_over->time_s - t0 : -1.0;
     auto rhs = [&](double t, const X& s) {
       ++evaluations;
-      return flight_derivative(plan, stage.model, t, s);
+      return flight_derivative(plan, *model, t, s);
     };
     auto report = [&](double t, const X& s) {
-      if (t < stage.duration_s) observe(i, t, t0 + t, shown_turned(plan, s));
+      if (t < stage.duration_s) emit(i, t, t0 + t, shown_turned(plan, s), *model, time_to_go(t0 + t));
     };
     auto on_step = [&](const Dopri5Step<X>& s) {
       if (!on_grid) return report(s.t_end, s.x_end);
@@ -126,14 +155,15 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
         const double t = k * spacing - t0;
         if (t <= s.t_begin) continue;
         if (t > s.t_end || t >= stage.duration_s) break;
-        observe(i, t, k * spacing, shown_turned(plan, t == s.t_end ? s.x_end : s.dense(t)));
+        emit(i, t, k * spacing, shown_turned(plan, t == s.t_end ? s.x_end : s.dense(t)), *model, time_to_go(t0 + t));
       }
     };
     const auto finite = [](const X& s) { return flight_finite(s); };
 
     double t = 0.0;
     dopri5.settings().initial_step = 0.0;  // a fresh estimate at every stage's start (see above)
-    for (const double cut : cuts) {
+    // Integrates to stage time `cut`, landing on the state events; a failure's outcome, or none.
+    const auto advance = [&](double cut) -> std::optional<FlightOutcome> {
       while (t < cut) {
         std::vector<EventHit> hits;
         bool stopped = false;
@@ -169,23 +199,66 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
           if (hit.time == t && hit.index == list.apex) turn_at_apex(x);
         for (const EventHit& hit : hits)
           if (hit.time == t && hit.index == list.pitch_over && pitch_over_if_due(plan, t0 + t, x) && !on_grid)
-            observe(i, t, t0 + t, x);
+            emit(i, t, t0 + t, x, *model, time_to_go(t0 + t));
       }
+      return std::nullopt;
+    };
+    if (guides) {
+      // Cycle by cycle: the steering recomputed at each boundary (and at the stage's start), the
+      // cutoff landed exactly where the time to go, linear in time between cycles, reaches 0.
+      const PlannedGuidance& g = *plan.guidance;
+      double next_cycle = 0.0;
+      while (true) {
+        if (t >= next_cycle) {
+          if (!guided.cycle(i, t, t0 + t, *eci(x), guided_model)) return fail(Termination::guidance_failed, t0 + t, x);
+          next_cycle = t + g.cycle_s;
+        }
+        const double cutoff = guided.cutoff_time_s() - t0;
+        double cut = std::min(next_cycle, stop_s);
+        const bool cutting = cutoff <= cut;
+        if (cutting) cut = std::max(cutoff, t);
+        if (auto failed = advance(cut)) return *failed;
+        if (cutting) {
+          cut_off = true;
+          GuidanceOutcome& o = guided.outcome();
+          o.cut_off = true;
+          o.cutoff_stage = i;
+          o.cutoff_time_s = t0 + t;
+          o.cutoff_stage_time_s = t;
+          // The propellant the stage had left to burn: the flown flow over the rest of its time.
+          o.propellant_remaining_kg = stage.model.mass_flow_kg_s * ((exhausted ? burnout_s : stage.duration_s) - t);
+          emit(i, t, t0 + t, x, *model, 0.0);
+          outcome.time_s = t0 + t;
+          shift_s += t - stage.duration_s;
+          break;
+        }
+        if (t >= stop_s) break;
+      }
+      if (cut_off) continue;
+      if (i + 1 == g.end) {
+        // The last guided burn ended (its duration, or its propellant) with time still to go.
+        guided.cycle(i, t, t0 + t, *eci(x), guided_model, true);
+        return fail(Termination::guidance_propellant, t0 + (exhausted ? burnout_s : t), x);
+      }
+    }
+    for (const double cut : guides ? std::vector<double>{} : cuts) {
+      if (auto failed = advance(cut)) return *failed;
       // A pitch-over due where the rise would end by the clock is still a pitch-over (the
       // planar model's psi is pi/2 up to that instant): kick first, then end the rise.
       if (cut == pitch_cut && pitch_over_pending(plan, x)) {
         pitch_over(plan, x);
-        if (!on_grid) observe(i, t, t0 + t, x);
+        if (!on_grid) emit(i, t, t0 + t, x, *model, time_to_go(t0 + t));
       }
       if (cut == rise_cut) end_vertical_rise_if_due(stage.model, t, x);
       // Impact the event could not see: an altitude that went below 0 before it ever was above.
       if (flight_view(plan, x).altitude_m < 0.0) return fail(Termination::ground_impact, t0 + t, x);
     }
     if (exhausted) return fail(Termination::mass_exhausted, t0 + burnout_s, x);
-    observe(i, stage.duration_s, t0 + stage.duration_s, x);
+    emit(i, stage.duration_s, t0 + stage.duration_s, x, *model, time_to_go(t0 + stage.duration_s));
     outcome.time_s = t0 + stage.duration_s;
   }
   count();
+  outcome.guidance = guided.outcome();
   outcome.state = flight_view(plan, x);
   outcome.eci = eci_or_none(x);
   if (end != nullptr) *end = x;

@@ -36,6 +36,8 @@ class UpfgGuidance {
   Vec3 direction(double t) const { return steering_.direction(t); }
   // The time to go at time t: the last cycle's, less the time since it.
   double time_to_go(double t) const { return time_to_go_s_ - (t - cycle_time_s_); }
+  // The launch time at which the time to go reaches zero, by the last cycle.
+  double steering_time_to_go_end() const { return cycle_time_s_ + time_to_go_s_; }
   // |v_go| at the last cycle.
   double velocity_to_go_m_s() const { return norm(velocity_to_go_); }
   const UpfgSteering& steering() const { return steering_; }

@@ -43,6 +43,7 @@ class Binder {
     if (root_.member("launch_site")) m.launch_site = launch_site(root_.block("launch_site"));
     m.capability = bind_capability(root_, m);
     m.optimize = bind_optimize(root_, m, stage_lookup());
+    if (root_.member("guidance")) m.guidance = guidance(root_.block("guidance"));
     if (const Checked* expect = root_.member("expect")) m.expect = this->expect(*expect, m);
     if (m.vehicle) derive_vehicle_stages(m, root_);  // the stages of motion's values, from the vehicle
     return m;
@@ -116,6 +117,18 @@ class Binder {
 
   TargetSettings target(const Checked& checked, const MissionSettings& m) const {
     return bind_target(BlockReader(checked, *mission_block().field("targets")->block), m, stage_lookup());
+  }
+
+  GuidanceSettings guidance(const BlockReader& r) const {
+    GuidanceSettings g;
+    const BlockSpec& spec = *mission_block().field("guidance")->block;
+    bind_numbers(r, spec, &g);
+    bind_numbers(r.block("target"), *spec.field("target")->block, &g.target);
+    g.law = value_named(guidance_law_choices(), r.text("law"));
+    const Checked& from = *r.member("from");
+    g.from = from.text;
+    g.from_index = stage_named(from, from.written, from.text, "a stage id");
+    return g;
   }
 
   // The azimuth is one angle, a list, or a range {from, to, step} expanded here.

@@ -337,6 +337,21 @@ const BlockSpec& stage_block() {
                                                 "heading, instead of tilt.")
                 .defaults_by("none (steered by tilt, or alpha = 0)")
                 .binds<&StageSettings::attitude>(),
+            quantity("thrust_scale", Kind::dimensionless,
+                     "The flown thrust and mass flow over the stated (Isp unchanged): what a Monte Carlo disperses. "
+                     "Nothing else, guidance included, is told; a derived burn burns its propellant at the flown "
+                     "mass flow.")
+                .defaults_to(1.0)
+                .bounded(Bound::positive)
+                .binds<&StageSettings::thrust_scale>()
+                .quiet_at_default(),
+            quantity("isp_scale", Kind::dimensionless,
+                     "The flown Isp over the stated, at the same mass flow (the thrust with it). Nothing else, "
+                     "guidance included, is told.")
+                .defaults_to(1.0)
+                .bounded(Bound::positive)
+                .binds<&StageSettings::isp_scale>()
+                .quiet_at_default(),
         },
         {}, {}, "id"};
   }();
@@ -1024,7 +1039,59 @@ const BlockSpec& launch_site_block() {
   return spec;
 }
 
+const BlockSpec& guidance_target_block() {
+  static const BlockSpec spec{
+      "guidance_target", "a guidance target", "guidance targets",
+      "The orbit at cutoff, inserted at its perigee.",
+      {
+          quantity("perigee_altitude", Kind::length, "Perigee altitude above R; at least 100 km, at most apogee.")
+              .required()
+              .bounded(Bound::positive)
+              .binds<&GuidanceTargetSettings::perigee_altitude_m>(),
+          quantity("apogee_altitude", Kind::length, "Apogee altitude above R.")
+              .required()
+              .bounded(Bound::positive)
+              .binds<&GuidanceTargetSettings::apogee_altitude_m>(),
+          quantity("inclination", Kind::angle,
+                   "The target plane's inclination, from |launch latitude| to 180 deg - |launch latitude|: the plane "
+                   "of that inclination through the vehicle's position at guidance start whose heading there is "
+                   "nearer the vehicle's inertial heading.")
+              .defaults_by("the plane of the inertial velocity at guidance start")
+              .binds<&GuidanceTargetSettings::inclination_rad>(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
+const BlockSpec& guidance_block() {
+  static const BlockSpec spec{
+      "guidance", "the guidance", "guidance blocks",
+      "Closed-loop guidance of the burns from `from` on (flight: rotating_earth only): the steering recomputed each "
+      "cycle from the exact state and the sensed acceleration, cutoff when the time to go reaches zero.",
+      {
+          choice("law", guidance_law_choices(), "upfg: Unified Powered Flight Guidance (the Space Shuttle's).")
+              .required(),
+          stage_reference("from", "The first burn guided: that stage of motion and every later burn, without a coast "
+                                  "between; not the first stage of motion.")
+              .required(),
+          block("target", guidance_target_block(), "The orbit at cutoff.")
+              .required()
+              .binds<&GuidanceSettings::target>(),
+          quantity("cycle", Kind::time, "How often the steering is recomputed.")
+              .defaults_to(1.0)
+              .bounded(Bound::positive)
+              .binds<&GuidanceSettings::cycle_s>(),
+      },
+      {}, {}, {}};
+  return spec;
+}
+
 }  // namespace
+
+const std::vector<Choice<GuidanceLaw>>& guidance_law_choices() {
+  static const std::vector<Choice<GuidanceLaw>> choices = {{"upfg", GuidanceLaw::upfg}};
+  return choices;
+}
 
 const BlockSpec& mission_block() {
   static const BlockSpec spec = [] {
@@ -1069,6 +1136,9 @@ const BlockSpec& mission_block() {
             block("optimize", optimize_block(), "Optimal ascent: the best objective over bounded values, the "
                                                 "constraints met (instead of targets).")
                 .defaults_by("none"),
+            block("guidance", guidance_block(), "Closed-loop guidance of the upper burns (flight: rotating_earth).")
+                .defaults_by("none: every stage steered open-loop")
+                .binds<&MissionSettings::guidance>(),
             block("expect", expect_block(), "What `ascent check` compares.").defaults_by("nothing is checked"),
         },
         {}, {}, {},
@@ -1082,7 +1152,7 @@ const std::vector<std::string_view>& section_names() {
   static const std::vector<std::string_view> names = {"name",    "description", "flight",      "environment",
                                                       "integrator", "stages",    "targets",     "expect",
                                                       "launch",  "launch_site", "vehicle",     "capability",
-                                                      "optimize"};
+                                                      "optimize", "guidance"};
   return names;
 }
 
@@ -1145,6 +1215,8 @@ const std::vector<VariedField>& varied_fields() {
       {"tilt.duration", StageField::tilt_duration},
       {"attitude.pitch", StageField::attitude_pitch, true},
       {"attitude.heading", StageField::attitude_heading, true},
+      {"thrust_scale", StageField::thrust_scale},
+      {"isp_scale", StageField::isp_scale},
   };
   return fields;
 }

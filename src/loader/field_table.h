@@ -92,6 +92,9 @@ struct FieldSpec {
   // A key of the 3-D model: a planar mission's resolved file leaves it out while it holds its
   // default, so the files of planar missions read as they did before the 3-D model.
   bool three_d = false;
+  // A key a resolved file leaves out while it holds its default, in every model (the flown-vs-
+  // stated scales: files written before them read as they did).
+  bool quiet_default = false;
 
   FieldSpec&& required() && {
     is_required = true;
@@ -115,6 +118,10 @@ struct FieldSpec {
   }
   FieldSpec&& of_3d() && {
     three_d = true;
+    return std::move(*this);
+  }
+  FieldSpec&& quiet_at_default() && {
+    quiet_default = true;
     return std::move(*this);
   }
   FieldSpec&& defaults_by(std::string_view words) && {
@@ -197,6 +204,7 @@ struct Choice {
   Value value;
 };
 const std::vector<Choice<AtmosphereModel>>& atmosphere_choices();
+const std::vector<Choice<GuidanceLaw>>& guidance_law_choices();
 const std::vector<Choice<AerodynamicsModel>>& aerodynamics_choices();
 const std::vector<Choice<IntegratorMethod>>& integrator_choices();
 const std::vector<Choice<bool>>& status_choices();  // expect.status: true when a failure is expected

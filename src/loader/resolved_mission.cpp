@@ -56,9 +56,10 @@ Checked block(std::vector<std::pair<std::string, Checked>> members) {
   return c;
 }
 
-// A 3-D key at its default, in a planar mission: left out, so planar files read as before.
+// A 3-D key at its default in a planar mission, or a quiet key at its default: left out, so files
+// read as they did before those keys.
 bool left_out(const FieldSpec& f, double value, bool planar) {
-  return planar && f.three_d && f.default_number && value == *f.default_number;
+  return ((planar && f.three_d) || f.quiet_default) && f.default_number && value == *f.default_number;
 }
 
 // Every number the table binds in `block` (the settings struct of `spec`) that it has.
@@ -152,6 +153,15 @@ Checked expected_target(const ExpectedTarget& e, const TargetSettings& t) {
   Checked c = block({{"value", list(std::move(values))}});
   if (!tolerances.empty()) c.members.emplace_back("tolerance", list(std::move(tolerances)));
   if (e.values.front().rel_tolerance) c.members.emplace_back("rel_tolerance", number(*e.values.front().rel_tolerance));
+  return c;
+}
+
+Checked guidance(const GuidanceSettings& g) {
+  Checked target = block({});
+  add_numbers(target, *spec_of("guidance").field("target")->block, &g.target);
+  Checked c = block({{"law", text(loader::name_of(loader::guidance_law_choices(), g.law))}, {"from", text(g.from)},
+                     {"target", std::move(target)}});
+  add_numbers(c, spec_of("guidance"), &g);
   return c;
 }
 
@@ -311,6 +321,7 @@ Checked mission(const MissionSettings& m) {
   if (m.expect) c.members.emplace_back("expect", expect(*m.expect, m));
   if (m.vehicle) c.members.emplace_back("vehicle", vehicle(*m.vehicle));
   if (m.capability) c.members.emplace_back("capability", capability(*m.capability));
+  if (m.guidance) c.members.emplace_back("guidance", guidance(*m.guidance));
   // Never an optimize block: the resolved mission flies the optimum (resolved_settings.h), and a
   // file with one would search again from it.
   return c;

@@ -6,6 +6,7 @@
 
 #include "loader/bind.h"
 #include "loader/block_reader.h"
+#include "loader/guidance_checks.h"
 #include "loader/range_check.h"
 #include "loader/value_checks.h"
 #include "settings/staging_mass.h"
@@ -35,6 +36,7 @@ class Checker {
     if (m_.optimize) optimize();
     if (m_.launch_site) launch_site();
     if (!planar()) rotating_earth_site();
+    check_guidance(m_, root_);
     if (m_.expect) expect();
   }
 

@@ -25,6 +25,12 @@ struct StageModel {
   // The 3-D model's steering (physics/rotating_earth.h); the planar model reads neither.
   bool has_attitude = false;
   AttitudeSettings attitude;
+  // Closed-loop guidance's steering (flight/guided_stage.h writes it each cycle): the body axis
+  // unit(lambda + lambda_dot (t - guided_time_s)), t the stage time. Only the 3-D model reads it.
+  bool guided = false;
+  double guided_lambda[3] = {0.0, 0.0, 0.0};
+  double guided_lambda_dot[3] = {0.0, 0.0, 0.0};
+  double guided_time_s = 0.0;
   // Stage time up to which the vertical rise may hold (the flight's first tilt window or attitude
   // stage begins there; +inf: never in this stage), set by the flight plan.
   double vertical_until_s = std::numeric_limits<double>::infinity();

@@ -13,6 +13,12 @@ namespace {
 // The body axis by the steering rule in force (see the header).
 Vec3 body_axis(const StageModel& stage, const LaunchFrame& frame, double t, const Vec3& r, const Vec3& up,
                const Vec3& v_rel, bool vertical) {
+  if (stage.guided) {
+    const double dt = t - stage.guided_time_s;
+    return unit(Vec3{stage.guided_lambda[0] + dt * stage.guided_lambda_dot[0],
+                     stage.guided_lambda[1] + dt * stage.guided_lambda_dot[1],
+                     stage.guided_lambda[2] + dt * stage.guided_lambda_dot[2]});
+  }
   if (stage.has_attitude) {
     const LocalFrame local = local_frame(r);
     const double theta = attitude_angle_rad(stage.attitude.pitch, t);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "settings/guidance_settings.h"
 #include "settings/model_settings.h"
 #include "settings/vehicle_settings.h"
 
@@ -47,6 +48,11 @@ struct StageSettings {
   int intervals = 1;              // NI: RK4 steps in this stage
   std::optional<TiltSettings> tilt;  // absent: alpha = 0 (gravity turn)
   std::optional<AttitudeSettings> attitude;  // rotating_earth only; never with `tilt`
+  // What is flown differs from what is stated (contract, "Closed-loop guidance"): the flown thrust
+  // and mass flow are thrust_scale times the stated (Isp unchanged), the flown thrust isp_scale
+  // times more at the same flow. Only the flight sees them; guidance knows the stated stage.
+  double thrust_scale = 1.0;
+  double isp_scale = 1.0;
 };
 
 enum class AtmosphereModel { rally6, vacuum, us1976, exponential, table };
@@ -114,6 +120,8 @@ enum class StageField {
   tilt_duration,
   attitude_pitch,    // node `node` of the pitch table, its angle
   attitude_heading,  // node `node` of the heading table, its angle
+  thrust_scale,
+  isp_scale,
 };
 
 struct StageParameter {
@@ -325,6 +333,7 @@ struct MissionSettings {
   std::optional<VehicleSettings> vehicle;
   std::optional<CapabilitySettings> capability;  // solve for the largest payload instead
   std::optional<OptimizeSettings> optimize;      // optimise instead (never with targets)
+  std::optional<GuidanceSettings> guidance;      // closed-loop guidance of the upper burns (3-D only)
 };
 
 }  // namespace ascent

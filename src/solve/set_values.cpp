@@ -12,7 +12,8 @@ namespace {
 // The values the vehicle form derives the stages of motion from (the loader and the sweep let a
 // target or a case vary no other value the vehicle sets).
 bool feeds_derivation(const MissionValue& v) {
-  return v.place != MissionValue::Place::stage_field || v.parameter.field == StageField::duration;
+  return v.place != MissionValue::Place::stage_field || v.parameter.field == StageField::duration ||
+         v.parameter.field == StageField::thrust_scale;  // a derived burn's length follows the flown flow
 }
 
 // Empty, or why the stages cannot be derived (a burn longer than its propellant lasts).

@@ -106,14 +106,16 @@ class Derivation {
     s.vacuum_thrust_n = v.vacuum_thrust_n;
     s.thrust_ratio = v.thrust_ratio;
     s.diameter_m = v.diameter_m;
+    // The propellant burns at the flown mass flow (thrust_scale), the stated one times the scale.
+    const double flown_flow_kg_s = flow_kg_s * s.thrust_scale;
     if (duration_s) {
-      const double burnt_kg = flow_kg_s * *duration_s;
+      const double burnt_kg = flown_flow_kg_s * *duration_s;
       if (burnt_kg > remaining_kg_[k] * (1.0 + kPropellantRoundingRel)) {
         return problem(i, "duration",
                        fmt::format("burning {:.6g} kg of {}'s {:.6g} kg of propellant left", burnt_kg, v.id, remaining_kg_[k]),
                        fmt::format("a burn of at most {:.6g} s (the propellant left over the mass flow {:.6g} kg/s), or no "
                                    "duration to burn it all",
-                                   remaining_kg_[k] / flow_kg_s, flow_kg_s));
+                                   remaining_kg_[k] / flown_flow_kg_s, flown_flow_kg_s));
       }
       s.duration_s = *duration_s;
       // Within rounding of all of it, it is all of it: the masses that follow are then the same
@@ -121,7 +123,7 @@ class Derivation {
       const bool all = burnt_kg >= remaining_kg_[k] * (1.0 - kPropellantRoundingRel);
       remaining_kg_[k] = all ? 0.0 : remaining_kg_[k] - burnt_kg;
     } else {
-      s.duration_s = remaining_kg_[k] / flow_kg_s;  // TBD * SMD = M_p
+      s.duration_s = remaining_kg_[k] / flown_flow_kg_s;  // TBD * SMD = M_p
       remaining_kg_[k] = 0.0;
     }
     burnt_in_[k] = i;
@@ -197,7 +199,9 @@ bool derived_from_vehicle(StageField field) {
     case StageField::tilt_start:
     case StageField::tilt_duration:
     case StageField::attitude_pitch:
-    case StageField::attitude_heading: return false;
+    case StageField::attitude_heading:
+    case StageField::thrust_scale:
+    case StageField::isp_scale: return false;
   }
   return false;
 }
