@@ -210,6 +210,7 @@ struct Choice {
   Value value;
 };
 const std::vector<Choice<AtmosphereModel>>& atmosphere_choices();
+const std::vector<Choice<GuidanceLaw>>& guidance_law_choices();
 const std::vector<Choice<AerodynamicsModel>>& aerodynamics_choices();
 const std::vector<Choice<IntegratorMethod>>& integrator_choices();
 const std::vector<Choice<bool>>& status_choices();  // expect.status: true when a failure is expected
