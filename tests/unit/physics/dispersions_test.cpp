@@ -212,5 +212,26 @@ TEST(Wind, ThePitchOverSetsTheAirRelativeFlightPathAngle) {
   EXPECT_NEAR(dot(air_velocity(e, x), frame.plane_normal), 0.0, 1e-9);  // in the launch plane
 }
 
+// dw/dt along the motion (the loss budget's wind term, physics/wind.h) against the central
+// difference of w itself along a straight path r0 + v t, off the rows. The difference's error is
+// (dt^2 / 6) w''' (measured: 6e-7 m/s^2 at dt = 0.1 s, 6e-9 at 0.01 s, so 6e-11 at the 1e-3 s
+// used) and its rounding 1e-16 |w| / dt = 2e-12; 1e-8 of |w'| = 0.5 m/s^2 holds both, while the
+// frame's turning term alone (|w| |v_horizontal| / r = 0.02 m/s^2) is 4e6 times that.
+TEST(Wind, ItsRateAlongTheMotionIsTheDerivativeOfW) {
+  const EnvironmentSettings e = windy();
+  const Vec3 r0{4.0e6, 3.0e6, 3.2e6};  // about 33 deg N, altitude ~ 5 km off the rows
+  const Vec3 r = (e.earth_radius_m + 5000.0) / norm(r0) * r0;
+  const LocalFrame local = local_frame(r);
+  const Vec3 v = 150.0 * local.up + 6000.0 * local.east + 3000.0 * local.north;
+  const double dt = 1e-3;
+  const Vec3 ahead = wind_velocity_m_s(e, r + dt * v);
+  const Vec3 behind = wind_velocity_m_s(e, r - dt * v);
+  const Vec3 numeric = (ahead - behind) / (2.0 * dt);
+  const Vec3 exact = wind_rate_m_s2(e, r, v);
+  EXPECT_GT(norm(exact), 0.01);
+  EXPECT_LT(norm(exact - numeric), 1e-8 * norm(exact)) << exact.x << " " << exact.y << " " << exact.z;
+  EXPECT_EQ(norm(wind_rate_m_s2(EnvironmentSettings{}, r, v)), 0.0);
+}
+
 }  // namespace
 }  // namespace ascent
