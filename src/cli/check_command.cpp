@@ -127,6 +127,12 @@ CLI::App* add_check_command(CLI::App& app, CheckOptions& options) {
   command->add_option("--jobs", options.jobs, "Missions solved at once (default: the CPUs this process may use)")
       ->type_name("N")
       ->check(CLI::Range(1u, 4096u));
+  command->footer(
+      "Examples:\n"
+      "  ascent check missions\n"
+      "  ascent check missions/rally6 --junit check.xml --jobs 2\n"
+      "\n"
+      "Exit status: 0 every file passed, 1 a file failed, 2 a file is invalid (or --junit cannot be written).");
   return command;
 }
 

@@ -55,6 +55,12 @@ CLI::App* add_export_command(CLI::App& app, ExportOptions& options) {
       ->type_name("FILE")
       ->check(CLI::Validator([](std::string& file) { return file.empty() ? std::string("empty path") : std::string(); },
                              "", "non-empty"));
+  command->footer(
+      "Examples:\n"
+      "  ascent export out/due-east --format kml --out due-east.kml\n"
+      "  ascent export out/due-east --format czml --epoch 2027-06-01T12:00:00Z --out due-east.czml\n"
+      "\n"
+      "Exit status: 0, or 2 for a planar or failed run, a bad --epoch or an --out that cannot be written.");
   return command;
 }
 

@@ -21,6 +21,12 @@ CLI::App* add_stats_command(CLI::App& app, StatsOptions& options) {
       ->type_name("NAME")
       ->allow_extra_args(false);
   command->add_option("--format", options.format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
+  command->footer(
+      "Examples:\n"
+      "  ascent stats sweep.csv\n"
+      "  ascent stats sweep.csv --column final_perigee_altitude_km --column final_apogee_altitude_km --format json\n"
+      "\n"
+      "Exit status: 0, or 2 for a file that cannot be read, a column it does not have or one that holds text.");
   return command;
 }
 
