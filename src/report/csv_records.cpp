@@ -120,15 +120,18 @@ CsvTable parse_csv(std::string_view text, const std::string& file) {
   for (std::size_t i = 0; i < table.header.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (table.header[i] == table.header[j]) {
-        throw csv_error(file, 1, 0, fmt::format("the column '{}' twice (columns {} and {})", table.header[i], j + 1, i + 1),
+        throw csv_error(file, 1, 1, fmt::format("the column '{}' twice (columns {} and {})", table.header[i], j + 1, i + 1),
                         "each column named once");
       }
     }
   }
   while (!scanner.at_end()) {
     CsvRecord record = scanner.next();
+    // An empty line (a hand-edited file's last line, say) holds no record, though RFC 4180 has none.
+    if (record.fields.size() == 1 && record.fields[0].empty() && table.header.size() > 1) continue;
     if (record.fields.size() != table.header.size()) {
-      throw csv_error(file, record.line, 1, fmt::format("{} fields", record.fields.size()),
+      throw csv_error(file, record.line, 1,
+                      fmt::format("{} field{}", record.fields.size(), record.fields.size() == 1 ? "" : "s"),
                       fmt::format("{}, one per header column", table.header.size()));
     }
     table.records.push_back(std::move(record));

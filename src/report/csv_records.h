@@ -1,7 +1,7 @@
 // Reading back the CSV files ascent writes (a sweep's rows, trajectory.csv) for the commands that
 // report on finished runs (`ascent stats`, `ascent export`). RFC 4180: fields separated by commas,
 // a field with a comma, a quote or a line break quoted, its quotes doubled; records end in LF or
-// CRLF. The first record is the header. Fields are kept as text: what a column means is the
+// CRLF; an empty line is skipped. The first record is the header. Fields are kept as text: what a column means is the
 // reader's business (a sweep's `reason` is words, its value columns numbers or empty).
 #pragma once
 

@@ -29,29 +29,36 @@ TEST(CsvRecords, QuotedFieldsAndTheirLines) {
   EXPECT_FALSE(t.column("Reason"));
 }
 
+TEST(CsvRecords, EmptyLinesHoldNoRecord) {
+  const CsvTable t = parse_csv("a,b\n1,2\n\n3,4\n\n", "s.csv");
+  ASSERT_EQ(t.records.size(), 2u);
+  EXPECT_EQ(t.records[1].line, 4);
+}
+
 TEST(CsvRecords, NoNewlineAtTheEndAndAnEmptyLastField) {
   const CsvTable t = parse_csv("a,b\n1,", "s.csv");
   ASSERT_EQ(t.records.size(), 1u);
   EXPECT_EQ(t.records[0].fields, (std::vector<std::string>{"1", ""}));
 }
 
-void expect_error(const std::string& text, int line, const std::string& found) {
+// `message`: a part of the one-line error ("FILE:LINE:COL: found ..., expected ...").
+void expect_error(const std::string& text, int line, const std::string& message) {
   try {
     parse_csv(text, "bad.csv");
     ADD_FAILURE() << "accepted: " << text;
   } catch (const InputError& error) {
     EXPECT_EQ(error.file(), "bad.csv");
     EXPECT_EQ(error.line(), line) << error.what();
-    EXPECT_NE(error.found().find(found), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(message), std::string::npos) << error.what();
   }
 }
 
 TEST(CsvRecords, ErrorsNameTheLine) {
   expect_error("", 0, "an empty file");
-  expect_error("a,b\n1,2\n3\n", 3, "1 fields");
+  expect_error("a,b\n1,2\n3\n", 3, "bad.csv:3:1: found 1 field, expected 2");
   expect_error("a,b\n1,\"open\n", 2, "never closes");
   expect_error("a,b\n1,\"x\"y\n", 2, "after a closing quote");
-  expect_error("a,a\n", 1, "the column 'a' twice");
+  expect_error("a,a\n", 1, "bad.csv:1:1: found the column 'a' twice");
 }
 
 TEST(CsvRecords, NumbersAsFmtWritesThem) {
