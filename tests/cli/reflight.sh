@@ -112,12 +112,14 @@ done
 
 # The reference amplitude of RotatingEarthTargets.OverTheTurningEarthTheTargetConvergesElsewhere
 # (tests/regression/test_rotating_earth_targets.cpp: -0.009008312275183243 rad/s), found again by
-# a secant over the re-flight's own flights: its 12 leading digits (1e-14 rad/s, well inside the
-# test's 1e-11).
+# a secant over the re-flight's own flights, to 1e-12 rad/s (another scipy may round the last
+# digits otherwise; the test itself allows 1e-11).
 run tilt_target "$PYTHON" scripts/check/reflight_tilt_target.py "$SCRATCH/cape-canaveral-due-east-dopri5.yaml" burn1 \
   -0.009 -0.0091
 expect_status tilt_target 0
-expect_out_contains tilt_target "converged: amplitude -0.00900831227518"
+amplitude=$(sed -n 's/^converged: amplitude \([^ ]*\) rad\/s.*/\1/p' "$SCRATCH/tilt_target.out")
+"$PYTHON" -c 'import sys; sys.exit(abs(float(sys.argv[1]) + 0.009008312275183243) > 1e-12)' "${amplitude:-nan}" ||
+  fail "tilt_target: amplitude ${amplitude:-missing}, expected -0.009008312275183243 rad/s to 1e-12"
 
 # Outside the subset: exit 2, naming the feature.
 sed 's/^  atmosphere: rally6$/  atmosphere: us1976/' missions/rotating-earth/cape-canaveral-due-east.yaml > "$SCRATCH/us1976.yaml"
