@@ -122,9 +122,14 @@ class StuckParserGuard : public YAML::EventHandler {
 Source::Source(std::string name, std::string text, bool positioned, std::string_view path)
     : name_(std::move(name)), text_(std::move(text)), positioned_(positioned) {
   line_starts_.push_back(0);
+  block_counts_.reserve(text_.size() / kPlaceBlock + 1);
+  std::size_t code_points = 0;
   for (std::size_t i = 0; i < text_.size(); ++i) {
+    if (i % kPlaceBlock == 0) block_counts_.push_back(code_points);
     if (text_[i] == '\n') line_starts_.push_back(i + 1);
+    if (!is_continuation_byte(text_[i])) ++code_points;
   }
+  if (text_.size() % kPlaceBlock == 0) block_counts_.push_back(code_points);
   if (const auto problem = find_text_problem(text_)) {
     const Place where = place(static_cast<long>(problem->pos));
     throw InputError(InputError::Kind::syntax, where.file, where.line, where.column, std::string(path),
@@ -146,9 +151,16 @@ Place Source::place(long pos) const {
   const auto offset = std::min(static_cast<std::size_t>(pos), text_.size());
   const auto next_line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   const std::size_t start = *(next_line - 1);
-  const auto column = std::count_if(text_.begin() + static_cast<long>(start), text_.begin() + static_cast<long>(offset),
-                                    [](char c) { return !is_continuation_byte(c); });
+  const std::size_t column = code_points_before(offset) - code_points_before(start);
   return Place{name_, static_cast<int>(next_line - line_starts_.begin()), static_cast<int>(column) + 1};
+}
+
+std::size_t Source::code_points_before(std::size_t offset) const {
+  const std::size_t block = offset / kPlaceBlock;
+  const auto from = text_.begin() + static_cast<long>(block * kPlaceBlock);
+  const auto to = text_.begin() + static_cast<long>(offset);
+  place_bytes_scanned_ += offset - block * kPlaceBlock;
+  return block_counts_[block] + static_cast<std::size_t>(std::count_if(from, to, [](char c) { return !is_continuation_byte(c); }));
 }
 
 std::vector<YAML::Node> parse_documents(const Source& source, const std::string& path) {

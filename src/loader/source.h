@@ -43,7 +43,21 @@ class Source {
   std::string name_;
   std::string text_;
   bool positioned_ = true;
-  std::vector<std::size_t> line_starts_;  // byte offset of each line's first character
+  // Code points before `offset`: the count at the block boundary below it plus a scan of at most
+  // kPlaceBlock bytes, so place() costs O(log lines + kPlaceBlock) whatever the line's length
+  // (counting from the line's start was quadratic in a long flow list's length).
+  std::size_t code_points_before(std::size_t offset) const;
+
+ public:
+  static constexpr std::size_t kPlaceBlock = 64;
+  // Bytes place() has scanned so far: the deterministic measure of its cost that the regression
+  // test loader.place_is_linear_on_long_lines reads (a clock would vary with the machine's load).
+  std::size_t place_bytes_scanned() const { return place_bytes_scanned_; }
+
+ private:
+  std::vector<std::size_t> line_starts_;   // byte offset of each line's first character
+  std::vector<std::size_t> block_counts_;  // code points before byte k * kPlaceBlock, k = 0, 1, ...
+  mutable std::size_t place_bytes_scanned_ = 0;
 };
 
 // The YAML documents of the source, in order. Every yaml-cpp exception becomes an InputError of
