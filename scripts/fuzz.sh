@@ -24,11 +24,12 @@ artifacts="$build/fuzz-artifacts"
 bash tests/fuzz/make_corpus.sh "$root" "$seeds"
 mkdir -p "$learned" "$artifacts"
 
-# The first corpus folder receives new inputs; the seeds stay as generated.
+# The first corpus folder receives new inputs; the seeds stay as generated. -timeout is a hang
+# detector only: each input's work is bounded by count (tests/fuzz/run_fuzz.sh says why 600 s).
 parallel=()
 if ((jobs > 1)); then parallel=(-jobs="$jobs" -workers="$jobs"); fi
 status=0
-(cd "$build" && ./tests/fuzz/mission_fuzzer "$learned" "$seeds" -max_total_time="$seconds" -timeout=30 \
+(cd "$build" && ./tests/fuzz/mission_fuzzer "$learned" "$seeds" -max_total_time="$seconds" -timeout=600 \
   -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 "-artifact_prefix=$artifacts/" "${parallel[@]}") ||
   status=$?
 if ((status != 0)); then

@@ -2,18 +2,11 @@
 
 #include <signal.h>
 
-#include <csignal>
 #include <initializer_list>
-
-namespace {
-
-volatile std::sig_atomic_t interrupt_signal = 0;
-
-}  // namespace
 
 // C linkage, as POSIX expects of a signal handler; static keeps it out of other units' way.
 extern "C" {
-static void on_interrupt(int signal_number) { interrupt_signal = signal_number; }
+static void on_interrupt(int signal_number) { ascent::note_interrupt(signal_number); }
 }
 
 namespace ascent {
@@ -30,12 +23,6 @@ void install_interrupt_handlers() {
     action.sa_flags = SA_RESETHAND;
     sigaction(signal_number, &action, nullptr);
   }
-}
-
-bool interrupted() { return interrupt_signal != 0; }
-
-void throw_if_interrupted() {
-  if (interrupted()) throw Interrupted();
 }
 
 }  // namespace ascent

@@ -25,6 +25,9 @@ struct FlightOutcome {
                                 // (in 3-D its planar view: air-relative speed and psi, altitude)
   EciState eci;                 // 3-D: the state itself there
   IntegrationCounts counts;
+  // integration_failed because the stage used up its steps: the cap it reached (see
+  // IntegratorSettings::max_steps_per_stage); 0 otherwise.
+  std::size_t step_cap_reached = 0;
 };
 
 // An observer that sees nothing: trial flights use it, so they cost only the integration.

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 
+#include "base/interrupt.h"
 #include "flight/discontinuities.h"
 #include "flight/flight_outcome.h"
 #include "flight/flight_plan.h"
@@ -30,6 +31,7 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
   // the list (a vector of callables) would cost every trial flight two allocations.
   FlightEventList<X> stops;
   for (std::size_t i = first; i <= last; ++i) {
+    throw_if_interrupted();
     const PlannedStage& stage = plan.stages[i];
     const double h = stage.duration_s / stage.intervals;
     outcome.stage_index = i;
@@ -47,6 +49,8 @@ FlightOutcome fly_on_mesh(const FlightPlan& plan, std::size_t first, std::size_t
       return derivative(plan, stage.model, t, s);
     };
     for (int j = 0; j < stage.intervals; ++j) {
+      // Interrupts (base/interrupt.h) inside the flight too: a stage may have 10^6 steps.
+      if ((j & 1023) == 1023) throw_if_interrupted();
       const double t = j * h;
       const double t_next = j + 1 == stage.intervals ? stage.duration_s : (j + 1) * h;
       outcome.counts.rhs_evaluations = evaluations;

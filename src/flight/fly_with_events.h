@@ -10,6 +10,15 @@
 // stops the integration for the kick, the apex of a vertical flight for the turn of its velocity
 // (flight/apex.h), and ground impact stops the flight.
 //
+// The work of one stage is capped (IntegratorSettings::max_steps_per_stage, plus
+// max_steps_per_breakpoint per known time in it): a steering table with a wild angle (a node of
+// 1e9 deg) makes dopri5 resolve millions of turns, so without the cap one flight ran for minutes
+// and an optimisation for hours (issue 23, item 8). Beyond it the flight fails
+// integration_failed with step_cap_reached set. The budget is per stage, not carried over, so a
+// flight restarted at a stage takes the same steps as the flight from launch. Interrupts
+// (base/interrupt.h) are polled at every stage's start and every 4096 evaluations of the
+// right-hand side.
+//
 // dopri5 starts every stage with Hairer's starting-step estimate and carries the step size
 // across the segments and events inside it, but not from one stage to the next: a flight
 // re-started from the state stored at a stage's start (the solver's STORE) then integrates that
@@ -28,6 +37,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "base/interrupt.h"
 #include "flight/apex.h"
 #include "flight/discontinuities.h"
 #include "flight/flight_outcome.h"
@@ -87,6 +97,7 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
   };
 
   for (std::size_t i = first; i <= last; ++i) {
+    throw_if_interrupted();
     const PlannedStage& stage = plan.stages[i];
     const double t0 = stage.start_time_s;
     const double h = stage.duration_s / stage.intervals;
@@ -113,7 +124,7 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
     const std::vector<double> cuts = stage_breakpoints(plan, i, stop_s, pending);
     const double pitch_cut = pending && plan.pitch_over->time_s ? *plan.pitch_over->time_s - t0 : -1.0;
     auto rhs = [&](double t, const X& s) {
-      ++evaluations;
+      if ((++evaluations & 4095u) == 0) throw_if_interrupted();
       return flight_derivative(plan, stage.model, t, s);
     };
     auto report = [&](double t, const X& s) {
@@ -133,16 +144,24 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
 
     double t = 0.0;
     dopri5.settings().initial_step = 0.0;  // a fresh estimate at every stage's start (see above)
+    const std::size_t stage_first_trial = dopri5.stats().trials;
+    const std::size_t stage_step_budget =
+        plan.integrator.max_steps_per_stage + plan.integrator.max_steps_per_breakpoint * cuts.size();
     for (const double cut : cuts) {
       while (t < cut) {
         std::vector<EventHit> hits;
         bool stopped = false;
         if (adaptive) {
+          const std::size_t used = dopri5.stats().trials - stage_first_trial;
+          dopri5.settings().max_steps = stage_step_budget > used ? stage_step_budget - used : 0;
           const Dopri5Result<X> r = dopri5.integrate(rhs, t, x, cut, on_step, list.events);
           dopri5.settings().initial_step = r.next_step;
           if (r.status == Dopri5Status::non_finite_state) return fail(Termination::non_finite_state, t0 + r.t, r.x);
-          if (r.status == Dopri5Status::step_size_underflow || r.status == Dopri5Status::too_many_steps)
+          if (r.status == Dopri5Status::too_many_steps) {
+            outcome.step_cap_reached = stage_step_budget;
             return fail(Termination::integration_failed, t0 + r.t, r.x);
+          }
+          if (r.status == Dopri5Status::step_size_underflow) return fail(Termination::integration_failed, t0 + r.t, r.x);
           t = r.t;
           x = r.x;
           stopped = r.status == Dopri5Status::stopped_at_event;

@@ -108,6 +108,7 @@ struct Dopri5Stats {
   std::size_t rhs_evaluations = 0;    // every call of f
   std::size_t accepted_steps = 0;     // landed event steps included
   std::size_t rejected_steps = 0;     // error too large, or a non-finite trial
+  std::size_t trials = 0;             // every attempted step, landing attempts included (max_steps counts these)
   std::size_t straddling_trials = 0;  // trial steps discarded because an event crossed inside them
   std::size_t landing_attempts = 0;   // redone steps while landing on events
   std::size_t event_evaluations = 0;  // every call of an event function
@@ -444,6 +445,7 @@ Dopri5Result<X> Dopri5::integrate(const System& f, double t0, const X& x0, doubl
 
     Trial<X> trial = attempt(f, t, x, k1, t1);
     ++trials;
+    ++stats_.trials;
     hits.clear();
 
     if (!trial.finite) {
@@ -474,6 +476,7 @@ Dopri5Result<X> Dopri5::integrate(const System& f, double t0, const X& x0, doubl
     const auto redo = [&](double t_c) -> std::optional<RedoneStep<X, Dopri5DenseOutput<X>>> {
       cand = attempt(f, t, x, k1, t_c);
       ++trials;
+      ++stats_.trials;
       ++stats_.landing_attempts;
       if (!cand.finite || (adaptive && !(cand.err <= 1.0))) return std::nullopt;
       // Stages 2..6 (y[6] is the end, which the landing checks itself).

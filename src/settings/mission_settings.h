@@ -79,6 +79,12 @@ struct IntegratorSettings {
   bool split_at_events = false;
   double tolerance = 1e-10;  // dopri5: relative and absolute, in each state component's SI unit
   std::optional<double> output_step_s;  // dopri5: rows every output_step from launch; absent: every step
+  // dopri5: the most trial steps one stage of motion may take, plus max_steps_per_breakpoint for
+  // each known time inside it (tilt edges, attitude nodes); beyond it the flight fails
+  // integration_failed (flight/fly_with_events.h). Not a mission key: the contract's largest
+  // valid stage is 10^6 RK4 steps, and dopri5 gets as many; the fuzzer lowers it.
+  std::size_t max_steps_per_stage = 1000000;
+  std::size_t max_steps_per_breakpoint = 100;
 };
 
 // The classic gravity-turn start: a vertical rise (psi = pi/2 exactly), then, at a given altitude

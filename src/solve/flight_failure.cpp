@@ -20,6 +20,12 @@ const char* failure_words(Termination termination) {
 
 // "ground impact (altitude -1.97 km, speed 1.84 km/s)": what stopped a flight, and the state there.
 std::string what_happened(const FlightOutcome& outcome) {
+  if (outcome.step_cap_reached) {
+    return fmt::format(
+        "dopri5 took {} steps in this stage, its cap, far more than any valid mission needs: a steering angle or "
+        "another value that this stage cannot be flown with (altitude {:.6g} km, speed {:.6g} km/s)",
+        outcome.step_cap_reached, outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0);
+  }
   return fmt::format("{} (altitude {:.6g} km, speed {:.6g} km/s)", failure_words(outcome.termination),
                      outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0);
 }

@@ -1,5 +1,6 @@
 #include "sweep/case_runner.h"
 
+#include "base/interrupt.h"
 #include "output/failure_message.h"
 #include "solve/set_values.h"
 #include "sweep/settings_path.h"
@@ -55,6 +56,10 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
     outcome_.ok = true;
   } catch (const CaseAbandoned&) {
     throw;
+  } catch (const Interrupted&) {
+    // A flight polls interrupts itself (base/interrupt.h): the case is dropped, not a failed row;
+    // the pool's own poll stops the sweep.
+    throw CaseAbandoned();
   } catch (const std::exception& error) {
     // A crash of one case is that case's failure; the sweep goes on.
     outcome_.reason = std::string("the solve stopped with an error: ") + error.what();

@@ -24,7 +24,8 @@
 //
 // The solve is kept short so that an execution costs milliseconds, not minutes: after the loader
 // has accepted the mission, every stage flies at most kMaxIntervals RK4 steps (the contract
-// allows 10^6) and the solve stops after kMaxTrials trial flights (the CLI's interrupt path: an
+// allows 10^6), dopri5 at most kMaxDopri5StepsPerStage trial steps a stage (plus a few per known
+// time; a valid stage takes a few hundred) and the solve stops after kMaxTrials trial flights (the CLI's interrupt path: an
 // observer throws); sweep cases, which the fuzzer cannot interrupt per trial, get at most
 // kMaxSweepIterations secant updates; an optimisation flies at most kMaxOptimizationFlights
 // (its max_evaluations, which ends it as not_optimal or infeasible: it reports no trials to stop).
@@ -63,10 +64,18 @@ constexpr int kMaxIntervals = 24;
 constexpr std::size_t kMaxTrials = 24;
 constexpr int kMaxSweepIterations = 4;
 constexpr int kMaxOptimizationFlights = 30;
+// dopri5's cap on one stage's work (IntegratorSettings::max_steps_per_stage, 10^6 steps and 100
+// per known time in a mission), lowered like the RK4 mesh: a wild steering angle then fails
+// integration_failed after milliseconds, not seconds.
+constexpr std::size_t kMaxDopri5StepsPerStage = 2000;
+constexpr std::size_t kMaxDopri5StepsPerBreakpoint = 10;
 
 // Every stage at most kMaxIntervals RK4 steps, an optimisation at most kMaxOptimizationFlights.
 void shorten(ascent::MissionSettings& mission) {
   for (ascent::StageSettings& stage : mission.stages) stage.intervals = std::min(stage.intervals, kMaxIntervals);
+  mission.integrator.max_steps_per_stage = std::min(mission.integrator.max_steps_per_stage, kMaxDopri5StepsPerStage);
+  mission.integrator.max_steps_per_breakpoint =
+      std::min(mission.integrator.max_steps_per_breakpoint, kMaxDopri5StepsPerBreakpoint);
   if (mission.optimize) mission.optimize->max_evaluations = std::min(mission.optimize->max_evaluations, kMaxOptimizationFlights);
 }
 const std::string kMissionName = "m.yaml";
