@@ -12,6 +12,7 @@
 #include "loader/block_reader.h"
 #include "loader/optimize_binding.h"
 #include "loader/target_binding.h"
+#include "loader/value_checks.h"
 #include "loader/model_binding.h"
 #include "loader/vehicle_binding.h"
 #include "loader/yaml_scalar.h"
@@ -162,7 +163,25 @@ class Binder {
   }
   static constexpr std::size_t kMaxAzimuths = 1000000;  // like a stage's intervals
 
-  static ExpectedInjection expected_injection(const BlockReader& r) {
+  // A value the planar model leaves undefined (NaN) cannot be expected of a planar flight: refused
+  // here (exit 2), where check would FAIL on the NaN (issue 23, item 9).
+  template <class Keys>
+  static void refuse_3d_only(const BlockReader& r, const Keys& keys, const MissionSettings& m) {
+    if (m.flight.model == FlightModel::rotating_earth) return;
+    std::string planar;
+    for (const auto& k : keys) {
+      if (!k.three_d_only) planar += (planar.empty() ? "" : ", ") + std::string(k.key);
+    }
+    for (const auto& k : keys) {
+      if (k.three_d_only && r.member(k.key)) {
+        fail_key(r, k.key, std::string(k.key) + " (a value of flight: rotating_earth only, undefined in a planar flight)",
+                 "a value the planar model gives: " + planar + "; or flight: {model: rotating_earth}");
+      }
+    }
+  }
+
+  static ExpectedInjection expected_injection(const BlockReader& r, const MissionSettings& m) {
+    refuse_3d_only(r, injection_keys(), m);
     ExpectedInjection e;
     for (const auto& k : injection_keys()) {
       // The kinds are fixed by the table and checked by the shape already.
@@ -181,7 +200,8 @@ class Binder {
     return v;
   }
 
-  static ExpectedState expected_state(const BlockReader& r) {
+  static ExpectedState expected_state(const BlockReader& r, const MissionSettings& m) {
+    refuse_3d_only(r, state_keys(), m);
     ExpectedState state;
     for (const auto& k : state_keys()) {
       // The kinds are fixed by the table and checked by the shape already.
@@ -208,15 +228,15 @@ class Binder {
         fail_semantic(*injection, "an expected injection without a launch_site",
                       "expect.injection only beside a launch_site block, which gives the injection");
       }
-      e.injection = expected_injection(r.block("injection"));
+      e.injection = expected_injection(r.block("injection"), m);
     }
-    if (r.member("final")) e.final = expected_state(r.block("final"));
+    if (r.member("final")) e.final = expected_state(r.block("final"), m);
     if (const Checked* stages = r.member("stages")) {
       const BlockSpec& spec = *mission_block().field("expect")->block->field("stages")->block;
       for (const auto& [id, state] : stages->members) {
         ExpectedStageState s;
         s.stage_index = stage_named(state, quote_for_message(id), id, "a stage id");
-        s.state = expected_state(BlockReader(state, spec));
+        s.state = expected_state(BlockReader(state, spec), m);
         e.stages.push_back(s);
       }
     }

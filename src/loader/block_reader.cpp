@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "loader/yaml_scalar.h"
+
 namespace ascent::loader {
 
 const FieldSpec& BlockReader::field(std::string_view key) const {
@@ -64,6 +66,11 @@ std::string BlockReader::path_of(std::string_view key) const {
 }
 
 double of_kind(const Checked& value, units::Kind kind, const std::string& like) {
+  if (!value.unknown_unit.empty()) {
+    const auto& noun = units::info(kind).noun;
+    fail_semantic(value, value.written + " (unknown unit " + quote_for_message(value.unknown_unit) + ")",
+                  std::string(noun) + " like " + like + units::expected_text(kind).substr(noun.size()));
+  }
   if (value.written_kind && *value.written_kind != kind) {
     // A unit name two kinds share ("6 g") was read as the first kind's: read it as this kind's.
     const units::QuantityText q = units::read_quantity(value.quantity_text, kind);

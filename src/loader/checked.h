@@ -22,6 +22,9 @@ struct Checked {
   std::optional<units::Kind> written_kind;  // number: the kind of the unit written; none for a bare number
   std::string written_unit;                 // number: the unit's name as written ("deg"); empty for a bare number
   std::string quantity_text;                // number: the string "<number> <unit>" as written; empty for a bare number
+  // number of a kind the path beside it decides (optimize.vary's start, min, max): a unit that no
+  // kind has, refused when binding knows the kind and so the units to list (block_reader.h of_kind).
+  std::string unknown_unit;
   std::int64_t integer = 0;
   std::string text;                                      // text and choice
   bool boolean = false;                                  // boolean

@@ -1297,11 +1297,11 @@ const std::vector<StateKeySpec>& state_keys() {
       {"altitude", Kind::length, &ExpectedState::altitude},
       {"range", Kind::length, &ExpectedState::range},
       {"mass", Kind::mass, &ExpectedState::mass},
-      {"latitude", Kind::angle, &ExpectedState::latitude},
-      {"longitude", Kind::angle, &ExpectedState::longitude},
-      {"heading", Kind::angle, &ExpectedState::heading},
-      {"crossrange", Kind::length, &ExpectedState::crossrange},
-      {"inertial_speed", Kind::speed, &ExpectedState::inertial_speed},
+      {"latitude", Kind::angle, &ExpectedState::latitude, true},
+      {"longitude", Kind::angle, &ExpectedState::longitude, true},
+      {"heading", Kind::angle, &ExpectedState::heading, true},
+      {"crossrange", Kind::length, &ExpectedState::crossrange, true},
+      {"inertial_speed", Kind::speed, &ExpectedState::inertial_speed, true},
   };
   return keys;
 }
@@ -1324,9 +1324,9 @@ const std::vector<InjectionKeySpec>& injection_keys() {
       {"perigee_altitude", Kind::length, &ExpectedInjection::perigee_altitude},
       {"apogee_altitude", Kind::length, &ExpectedInjection::apogee_altitude},
       {"period", Kind::time, &ExpectedInjection::period},
-      {"raan", Kind::angle, &ExpectedInjection::raan},
-      {"argument_of_perigee", Kind::angle, &ExpectedInjection::argument_of_perigee},
-      {"true_anomaly", Kind::angle, &ExpectedInjection::true_anomaly},
+      {"raan", Kind::angle, &ExpectedInjection::raan, true},
+      {"argument_of_perigee", Kind::angle, &ExpectedInjection::argument_of_perigee, true},
+      {"true_anomaly", Kind::angle, &ExpectedInjection::true_anomaly, true},
   };
   return keys;
 }

@@ -266,6 +266,7 @@ struct StateKeySpec {
   std::string_view key;
   units::Kind unit;
   std::optional<ExpectedValue> ExpectedState::*member;  // where binding puts it
+  bool three_d_only = false;  // NaN in a planar flight: refused in a planar mission's expect
 };
 const std::vector<StateKeySpec>& state_keys();
 
@@ -275,6 +276,7 @@ struct InjectionKeySpec {
   std::string_view key;
   units::Kind unit;
   std::optional<ExpectedValue> ExpectedInjection::*member;  // where binding puts it
+  bool three_d_only = false;  // NaN in the planar model's post-hoc injection: refused there
 };
 const std::vector<InjectionKeySpec>& injection_keys();
 const std::vector<std::string_view>& orbit_names();  // closed, suborbital, escape

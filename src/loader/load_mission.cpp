@@ -13,6 +13,7 @@
 #include <yaml-cpp/node/impl.h>
 
 #include "base/input_error.h"
+#include "base/interrupt.h"
 #include "loader/bind.h"
 #include "loader/field_table.h"
 #include "loader/overrides.h"
@@ -30,7 +31,10 @@ constexpr std::size_t kMaxFileBytes = 16 * 1024 * 1024;
 
 const std::string kExpectedFile = "a mission file (YAML)";
 
+// A read or an open that a signal cut short (EINTR: a FIFO whose writer has not written yet) is
+// an interrupt, exit 130, not an unreadable file (exit 2): issue 23, item 9.
 [[noreturn]] void unreadable(const std::string& name, std::string found) {
+  throw_if_interrupted();
   throw InputError(InputError::Kind::unreadable, name, 0, 0, "", std::move(found), kExpectedFile);
 }
 
@@ -41,6 +45,8 @@ std::string read_all(std::istream& in, const std::string& name) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes) unreadable(name, fmt::format("a file larger than {} MiB", kMaxFileBytes >> 20));
   }
+  // A signal may also end the read as if at end of file: the text is then only part of the file.
+  throw_if_interrupted();
   if (in.bad()) unreadable(name, "a file that cannot be read");
   return text;
 }

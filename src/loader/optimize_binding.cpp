@@ -83,11 +83,18 @@ OptimizeVariable variable(const BlockReader& r, const MissionSettings& m) {
   }
   for (const char* key : {"min", "max"}) {
     const double value = key == std::string_view("min") ? v.min : v.max;
-    const std::string broken = bound_broken(*number.field, value);
-    if (broken.empty()) continue;
     const Checked& bound = *r.member(key);
-    fail_semantic(bound, fmt::format("{} ({} at {} {})", bound.written, v.path, amount(value, kind), broken),
-                  fmt::format("a {} that {} can take: {}", key, v.path, bound_words(*number.field)));
+    const std::string broken = bound_broken(*number.field, value);
+    if (!broken.empty()) {
+      fail_semantic(bound, fmt::format("{} ({} at {} {})", bound.written, v.path, amount(value, kind), broken),
+                    fmt::format("a {} that {} can take: {}", key, v.path, bound_words(*number.field)));
+    }
+    // The model's own rule beyond the table's bound: a 3-D latitude excludes the poles, so a max
+    // of 90 deg would optimise onto the pole (issue 23, item 9).
+    if (const std::string model_broken = model_bound_broken(m, v.path, value); !model_broken.empty()) {
+      fail_semantic(bound, fmt::format("{} ({} at {} {})", bound.written, v.path, amount(value, kind), model_broken),
+                    fmt::format("a {} that {} can take: {}", key, v.path, model_bound_words(m, v.path)));
+    }
   }
   if (!(v.start >= v.min && v.start <= v.max)) {
     const Checked& start = *r.member("start");

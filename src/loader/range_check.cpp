@@ -106,6 +106,22 @@ std::string staging_out_of_range(const std::vector<StageSettings>& stages) {
   return {};
 }
 
+std::string model_bound_words(const MissionSettings& mission, std::string_view path) {
+  if (path == "launch_site.latitude" && mission.flight.model == FlightModel::rotating_earth)
+    return "a latitude between -90 deg and 90 deg, both excluded";
+  if (path == "launch_site.azimuth") return "an azimuth from -360 deg to 360 deg";
+  return {};
+}
+
+std::string model_bound_broken(const MissionSettings& mission, std::string_view path, double value) {
+  const std::string words = model_bound_words(mission, path);
+  if (words.empty()) return {};
+  // 1e-15 forgives the rounding of 360 deg to radians, as the table's bounds do.
+  const bool holds = path == "launch_site.latitude" ? std::fabs(value) < M_PI / 2
+                                                    : std::fabs(value) <= 2 * M_PI * (1 + 1e-15);
+  return holds ? std::string() : "is not " + words;
+}
+
 std::string settings_out_of_range(const MissionSettings& mission) {
   for (const StageSettings& stage : mission.stages) {
     if (std::string problem = stage_out_of_range(stage); !problem.empty()) return stage.id + ": " + problem;
@@ -125,10 +141,14 @@ std::string settings_out_of_range(const MissionSettings& mission) {
   }
   // The table's latitude bound admits the poles, where Eq. (25)-(26) still hold; the 3-D model's
   // local frame (east, north) does not exist there.
-  if (mission.flight.model == FlightModel::rotating_earth && mission.launch_site &&
-      !(std::fabs(mission.launch_site->latitude_rad) < M_PI / 2)) {
-    return fmt::format("launch_site.latitude {} rad is not a latitude between -90 deg and 90 deg, both excluded",
-                       mission.launch_site->latitude_rad);
+  if (mission.launch_site) {
+    const double latitude_rad = mission.launch_site->latitude_rad;
+    if (const std::string broken = model_bound_broken(mission, "launch_site.latitude", latitude_rad); !broken.empty())
+      return fmt::format("launch_site.latitude {} rad {}", latitude_rad, broken);
+    for (const double azimuth_rad : mission.launch_site->azimuths_rad) {
+      if (const std::string broken = model_bound_broken(mission, "launch_site.azimuth", azimuth_rad); !broken.empty())
+        return fmt::format("launch_site.azimuth {} rad {}", azimuth_rad, broken);
+    }
   }
   // A target's numbers are bound by hand (target_binding.cpp): their forms span several keys.
   for (std::size_t k = 0; k < mission.targets.size(); ++k) {

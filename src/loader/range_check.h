@@ -24,6 +24,18 @@ bool tilt_window_fits(const TiltSettings& tilt, double stage_duration_s);
 // a tolerance from 1e-14 to 1e-2"); empty if it does not.
 std::string bound_broken(const FieldSpec& field, double value);
 
+// The bounds of two numbers that the field table's single bound cannot say, where every value is
+// checked (the file, --set, a target's trial, a sweep case, an optimiser's variable):
+//  * launch_site.latitude with flight: rotating_earth: strictly between -90 deg and 90 deg (the
+//    open interval), as east and north are undefined at a pole; the table's bound admits the
+//    poles, where the planar model's Eq. (25)-(26) still hold;
+//  * launch_site.azimuth (each of a list or a range too): |azimuth| <= 360 deg, as the contract
+//    says; an azimuth is a direction, and 1e308 rad is no direction (its degrees overflowed).
+// model_bound_words: what the path may be ("a latitude between ..."), or empty when it has no such
+// rule; model_bound_broken: empty when `value` keeps it, else "is not " + the words.
+std::string model_bound_words(const MissionSettings& mission, std::string_view path);
+std::string model_bound_broken(const MissionSettings& mission, std::string_view path, double value);
+
 // Empty when the stage can be flown; otherwise why not, e.g. "tilt duration -1 s is not positive".
 std::string stage_out_of_range(const StageSettings& stage);
 

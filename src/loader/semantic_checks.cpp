@@ -1,5 +1,6 @@
 // The contract's semantic checks ("which a schema cannot express"), on bound settings. Each
 // message points at the value to change and says which bound it broke, with the numbers.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -56,9 +57,9 @@ class Checker {
                     "no rotation_stage: the 3-D model flies the Earth's rotation (rotation_stage places the "
                     "after-the-fact correction of Eq. (25)-(26) of a planar flight)");
     }
-    if (!(std::fabs(m_.launch_site->latitude_rad) < M_PI / 2)) {
+    if (!model_bound_broken(m_, "launch_site.latitude", m_.launch_site->latitude_rad).empty()) {
       fail_key(site, "latitude", site.member("latitude")->written + " with flight: rotating_earth",
-               "a latitude between -90 deg and 90 deg, both excluded: east and north are undefined at a pole");
+               model_bound_words(m_, "launch_site.latitude") + ": east and north are undefined at a pole");
     }
     if (m_.launch_site->azimuth_form != AzimuthForm::value) {
       const char* form = m_.launch_site->azimuth_form == AzimuthForm::list ? "a list" : "a range";
@@ -157,6 +158,8 @@ class Checker {
     }
   }
 
+  static constexpr double kMinNodeGap_s = 1e-6;
+
   static void node_times(const Checked& table, const std::string& stage_id) {
     for (std::size_t k = 0; k < table.items.size(); ++k) {
       const Checked& node = table.items[k];
@@ -171,6 +174,20 @@ class Checker {
         fail_semantic(node.items[0].place, node.path,
                       fmt::format("{} (not after node {}'s {})", node.written, k, before.items[0].written),
                       fmt::format("node times strictly increasing: a time after {}", before.items[0].written));
+      }
+      // Nodes a sliver apart (1e-14 s) passed and then failed in dopri5, whose step cannot be
+      // shorter than 16 eps |t| (integrate/dopri5.h): refused, not merged, as merging would fly
+      // another table than the one written. A steering table's nodes are seconds apart; 1 us
+      // (and 1e-9 of the time, for a stage of more than 1000 s) is far below any of them and far
+      // above the shortest step (3.6e-13 s at 1000 s).
+      const double gap_s = time_s - before.items.at(0).number;
+      const double min_gap_s = std::max(kMinNodeGap_s, 1e-9 * time_s);
+      if (gap_s < min_gap_s) {
+        fail_semantic(node.items[0].place, node.path,
+                      fmt::format("{} ({:.3g} s after node {}'s {})", node.written, gap_s, k, before.items[0].written),
+                      fmt::format("node times at least {:.3g} s apart (1 us, or 1e-9 of the time): one node for one "
+                                  "instant",
+                                  min_gap_s));
       }
     }
   }
@@ -343,10 +360,20 @@ class Checker {
     fail_semantic(m->items.at(k), m->items.at(k).written, std::string(units::info(kind).noun) + " greater than 0");
   }
 
-  // L0 is a latitude (the table's bound); the launch azimuths may be any angle (0 to 360 deg or
-  // beyond: they are directions).
+  // L0 is a latitude (the table's bound); a launch azimuth is a direction from -360 deg to 360 deg
+  // (range_check.h's model_bound_words): each of a list or a range is refused at the azimuth.
   void launch_site() const {
-    require_bounds(root_.block("launch_site"), *mission_block().field("launch_site")->block, &*m_.launch_site);
+    const BlockReader site = root_.block("launch_site");
+    require_bounds(site, *mission_block().field("launch_site")->block, &*m_.launch_site);
+    const std::vector<double>& azimuths_rad = m_.launch_site->azimuths_rad;
+    for (std::size_t k = 0; k < azimuths_rad.size(); ++k) {
+      if (model_bound_broken(m_, "launch_site.azimuth", azimuths_rad[k]).empty()) continue;
+      const Checked& azimuth = *site.member("azimuth");
+      const bool listed = azimuth.type == Checked::Type::list && k < azimuth.items.size();
+      const Checked& where = listed ? azimuth.items[k] : azimuth;
+      const std::string found = azimuths_rad.size() == 1 || listed ? where.written : fmt::format("a range reaching {} rad", azimuths_rad[k]);
+      fail_semantic(where, found, model_bound_words(m_, "launch_site.azimuth") + ": a direction, |azimuth| <= 360 deg");
+    }
   }
 
   static void expected_value(const BlockReader& r, const ExpectedValue& v, Kind kind) {

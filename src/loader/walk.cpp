@@ -386,6 +386,12 @@ class Walker {
         fail(kShape, here, path, describe(s, "a quoted string: a number needs no quotes, a quantity needs a unit"),
              expected);
       case Problem::unknown_unit:
+        // Of a kind that follows a path: only binding knows the kind, so it lists its units.
+        if (field.kind_from == KindFrom::path_value) {
+          out.unknown_unit = q.unit_text;
+          out.quantity_text = s.text;
+          return out;
+        }
         fail(kShape, here, path, describe(s, "unknown unit " + quote_for_message(q.unit_text)), expected);
       case Problem::out_of_range:
         fail(kShape, here, path, describe(s, "beyond the range of a double"), expected);

@@ -1,5 +1,6 @@
 #include "output/output_folder.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -106,10 +107,9 @@ void StagedFolder::remove_file(std::string_view name) {
   if (ec) throw OutputError(fmt::format("cannot remove '{}' from '{}': {}", name, staging_.string(), ec.message()));
 }
 
-void StagedFolder::commit() {
-  if (committed_) throw std::logic_error("StagedFolder: committed twice");
-  // Checked again: the folder may have changed during the flight.
-  check_replaceable(target_, shown_);
+// Where the filesystem cannot exchange: rename the old target away, the new one in, remove the
+// old (concurrent solves into one folder may then race, as the exchange cannot).
+void StagedFolder::commit_by_renaming_away() {
   std::error_code ec;
   const bool replacing = fs::symlink_status(target_, ec).type() != fs::file_type::not_found;
   fs::path old;
@@ -128,7 +128,49 @@ void StagedFolder::commit() {
     throw OutputError(fmt::format("cannot move the output into '{}': {}", shown_, why));
   }
   committed_ = true;
-  if (replacing) fs::remove_all(old, ec);  // the new run is in place; a leftover is only clutter
+  if (replacing) fs::remove_all(old, ec);
+}
+
+void StagedFolder::commit() {
+  if (committed_) throw std::logic_error("StagedFolder: committed twice");
+  // Checked again: the folder may have changed during the flight.
+  check_replaceable(target_, shown_);
+  // An existing target is swapped with the staging folder in one step (renameat2's
+  // RENAME_EXCHANGE, Linux 3.15), so the target never goes missing and the previous run ends up
+  // in our own staging folder, which we remove. The earlier rename-away-then-rename-in left a
+  // window with no target: a concurrent solve's rename-in then took the place, this one's failed,
+  // and its renamed-away `.NAME.old-XXXXXX` could not be put back (issue 23, item 9: about once
+  // in 20 races). Each try either exchanges or, with no target, renames into the empty place; a
+  // concurrent solve can only make the other one apply, so the loop ends after a few tries.
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      // What was swapped out was ascent's output when check_replaceable looked; should another
+      // process have put anything else there since, it goes back rather than being removed.
+      bool ours = true;
+      try {
+        check_replaceable(staging_, staging_.string());
+      } catch (const OutputError&) {
+        ours = false;
+      }
+      std::error_code ignored;
+      if (ours) {
+        fs::remove_all(staging_, ignored);  // the new run is in place; a leftover is only clutter
+        return;
+      }
+      ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE);
+      committed_ = false;
+      throw OutputError(fmt::format("refusing to replace '{}': it changed during the solve", shown_));
+    }
+    if (errno == EINVAL || errno == ENOSYS) return commit_by_renaming_away();  // a filesystem without the exchange
+    if (errno != ENOENT) break;  // ENOENT: no target (yet, or any more): rename into its place
+    if (std::rename(staging_.c_str(), target_.c_str()) == 0) {
+      committed_ = true;
+      return;
+    }
+    if (errno != EEXIST && errno != ENOTEMPTY) break;  // a concurrent solve got there first: exchange
+  }
+  throw OutputError(fmt::format("cannot move the output into '{}': {}", shown_, errno_text()));
 }
 
 }  // namespace ascent

@@ -36,11 +36,14 @@ class StagedFolder {
   void write_file(std::string_view name, std::string_view contents);
   void remove_file(std::string_view name);
 
-  // Renames the staging folder into place. An existing target is renamed away first and removed
-  // after, so it is never half replaced. Throws OutputError; then the old target is still there.
+  // Moves the staging folder into place. An existing target is exchanged with it in one step and
+  // removed after, so it is never half replaced nor missing, and nothing is left beside it.
+  // Throws OutputError; then the old target is still there.
   void commit();
 
  private:
+  void commit_by_renaming_away();
+
   std::string shown_;  // the path as the user typed it, for messages
   std::filesystem::path target_;
   std::filesystem::path staging_;

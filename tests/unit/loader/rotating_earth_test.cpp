@@ -166,8 +166,10 @@ TEST(RotatingEarth, BoundariesOfTheRules) {
   EXPECT_EQ(error_of(edited(fixture(), "latitude: 28.5 deg", "latitude: -89.999 deg")), "loaded");
   EXPECT_NE(error_of(edited(fixture(), "latitude: 28.5 deg", "latitude: -90 deg")), "loaded");
   EXPECT_EQ(error_of(testing::minimal_mission() + "launch_site: {latitude: 90 deg, azimuth: 90 deg}\n"), "loaded");
-  // Node times: 0 allowed; equal times are not increasing.
-  EXPECT_EQ(error_of(edited(fixture(), "[[0 s, 15 deg], [200 s, 0 deg]]", "[[0 s, 15 deg], [1e-9 s, 0 deg]]")),
+  // Node times: 0 allowed; equal times are not increasing; at least 1 us apart (issue 23, item 9).
+  EXPECT_EQ(error_of(edited(fixture(), "[[0 s, 15 deg], [200 s, 0 deg]]", "[[0 s, 15 deg], [1e-6 s, 0 deg]]")),
+            "loaded");
+  EXPECT_NE(error_of(edited(fixture(), "[[0 s, 15 deg], [200 s, 0 deg]]", "[[0 s, 15 deg], [1e-9 s, 0 deg]]")),
             "loaded");
   EXPECT_EQ(error_of(edited(fixture(), "[[0 s, 15 deg], [200 s, 0 deg]]", "[[1 s, 15 deg], [1 s, 0 deg]]")),
             "m.yaml:42:31: burn2.attitude.pitch.2: found [\"1 s\", \"0 deg\"] (not after node 1's \"1 s\"), expected "

@@ -7,7 +7,9 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <atomic>
 #include <set>
+#include <thread>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -166,6 +168,35 @@ TEST_F(OutputFolderTest, FolderGetsTheUmaskPermissionsNotMkdtemps) {
   struct stat info {};
   ASSERT_EQ(::stat((root_ / "mission").c_str(), &info), 0);
   EXPECT_EQ(info.st_mode & 0777, 0755u);
+}
+
+// Two solves committing into one folder at once, round after round: each commit succeeds (the
+// exchange has no window in which the target is missing), the folder holds one run's complete
+// files, and nothing else is left beside it. The rename-away-then-rename-in commit lost about one
+// race in 20, leaving a hidden .NAME.old-XXXXXX folder (issue 23, item 9). A race that happens
+// not to interleave proves nothing, but this test cannot fail with a correct commit.
+TEST_F(OutputFolderTest, Regression_ConcurrentSolvesLeftAnOldFolder) {
+  const fs::path target = root_ / "run";
+  std::atomic<int> failures{0};
+  auto solve = [&](const std::string& who) {
+    for (int round = 0; round < 200; ++round) {
+      try {
+        StagedFolder folder(target);
+        folder.write_file("summary.json", who);
+        folder.write_file("trajectory.csv", who);
+        folder.commit();
+      } catch (const OutputError&) {
+        ++failures;
+      }
+    }
+  };
+  std::thread a(solve, "a"), b(solve, "b");
+  a.join();
+  b.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_EQ(entries(root_), std::set<std::string>{"run"});
+  EXPECT_EQ(entries(target), (std::set<std::string>{"summary.json", "trajectory.csv"}));
+  EXPECT_EQ(read(target / "summary.json"), read(target / "trajectory.csv"));  // one run's files
 }
 
 }  // namespace
