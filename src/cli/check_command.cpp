@@ -12,6 +12,7 @@
 #include "check/expectations.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
+#include "cli/mission_warnings.h"
 #include "loader/load_mission.h"
 #include "solve/solve_mission.h"
 
@@ -63,6 +64,7 @@ FileVerdict check_file(const std::string& file) {
   MissionSettings mission;
   try {
     mission = load_mission_file(file);
+    print_mission_warnings(mission);
   } catch (const InputError& error) {
     return {Verdict::invalid, error.what()};
   }

@@ -11,6 +11,7 @@
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
 #include "cli/optimization_progress.h"
+#include "cli/mission_warnings.h"
 #include "loader/load_mission.h"
 #include "loader/mission_yaml.h"
 #include "output/injection_output.h"
@@ -57,6 +58,7 @@ int run_solve(const SolveOptions& options) {
   std::vector<Override> overrides;
   for (const std::string& set : options.sets) overrides.push_back(parse_override(set));
   const MissionSettings mission = load_mission_file(options.mission, overrides);
+  print_mission_warnings(mission);
 
   // Staged before any flight: an unwritable location must be exit 2 and cost no computing.
   StagedFolder folder(options.out.empty() ? std::filesystem::path("out") / mission.name

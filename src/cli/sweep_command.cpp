@@ -17,6 +17,7 @@
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
 #include "cli/progress_line.h"
+#include "cli/mission_warnings.h"
 #include "loader/load_mission.h"
 #include "loader/yaml_scalar.h"
 #include "output/output_folder.h"
@@ -164,6 +165,7 @@ int run_sweep(const SweepOptions& options) {
   std::vector<Override> overrides;
   for (const std::string& set : options.sets) overrides.push_back(parse_override(set));
   const MissionSettings mission = load_mission_file(options.mission, overrides);
+  print_mission_warnings(mission);
   const sweep::SweepPlan plan = sweep::make_sweep_plan(mission, options.varies, options.samples, options.seed);
   const Shard shard = options.shard.empty() ? Shard{} : parse_shard(options.shard);
   const sweep::CaseRange cases = sweep::shard_cases(plan.case_count, shard.index, shard.count);

@@ -5,6 +5,7 @@
 
 #include "base/input_error.h"
 #include "cli/exit_status.h"
+#include "cli/mission_warnings.h"
 #include "loader/load_mission.h"
 
 namespace ascent {
@@ -20,7 +21,7 @@ int run_validate(const ValidateOptions& options) {
   // Every file is reported, not only the first bad one: fixing a batch takes one run.
   for (const std::string& file : options.missions) {
     try {
-      load_mission_file(file);
+      print_mission_warnings(load_mission_file(file));
       fmt::print("OK {}\n", file);
     } catch (const InputError& error) {
       print_error(error.what());
