@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "base/circle.h"
 #include "loader/si_units.h"
 
 namespace ascent {
@@ -25,8 +26,7 @@ ValueCheck compare(std::string what, std::string unit, std::optional<double> got
   check.allowed = std::max(expected.tolerance.value_or(0.0), expected.rel_tolerance.value_or(0.0) * std::fabs(expected.value));
   check.present = got.has_value();
   check.got = got.value_or(std::numeric_limits<double>::quiet_NaN());
-  check.off = scale == Scale::circle ? std::remainder(check.got - expected.value, 2.0 * M_PI)
-                                     : check.got - expected.value;
+  check.off = scale == Scale::circle ? circle_difference_rad(check.got - expected.value) : check.got - expected.value;
   const double miss = std::fabs(check.off);
   // Written so that a NaN result (absent or non-finite) fails.
   check.passed = miss <= check.allowed;

@@ -8,6 +8,8 @@
 //  * eci(x): the 3-D state, for what only the 3-D model does (its vertical rise).
 #pragma once
 
+#include <type_traits>
+
 #include "flight/flight_plan.h"
 #include "physics/eci_state.h"
 #include "physics/loss_budget.h"
@@ -43,14 +45,23 @@ inline bool flight_finite(const BudgetedState& x) { return is_finite(x.state); }
 inline bool flight_finite(const EciState& x) { return is_finite(x); }
 inline bool flight_finite(const BudgetedEciState& x) { return is_finite(x.state); }
 
-inline EciState* eci(State&) { return nullptr; }
-inline EciState* eci(BudgetedState&) { return nullptr; }
-inline EciState* eci(EciState& x) { return &x; }
-inline EciState* eci(BudgetedEciState& x) { return &x.state; }
-inline const EciState* eci(const State&) { return nullptr; }
-inline const EciState* eci(const BudgetedState&) { return nullptr; }
-inline const EciState* eci(const EciState& x) { return &x; }
-inline const EciState* eci(const BudgetedEciState& x) { return &x.state; }
+// One template for the four state types, const or not: the EciState inside, or null for a planar
+// state (EciState* or const EciState*, as x is).
+template <class X>
+auto eci(X& x) {
+  using Eci = std::conditional_t<std::is_const_v<X>, const EciState, EciState>;
+  using Bare = std::remove_const_t<X>;
+  static_assert(std::is_same_v<Bare, State> || std::is_same_v<Bare, BudgetedState> ||
+                    std::is_same_v<Bare, EciState> || std::is_same_v<Bare, BudgetedEciState>,
+                "eci(x): a flight state");
+  if constexpr (std::is_same_v<Bare, EciState>) {
+    return static_cast<Eci*>(&x);
+  } else if constexpr (std::is_same_v<Bare, BudgetedEciState>) {
+    return static_cast<Eci*>(&x.state);
+  } else {
+    return static_cast<Eci*>(nullptr);
+  }
+}
 
 // The 3-D state a flight outcome keeps (flight/flight_outcome.h); planar flights keep none.
 template <class X>

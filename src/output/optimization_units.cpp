@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "base/standard_gravity.h"
 #include "loader/field_table.h"
 #include "loader/number_paths.h"
 #include "loader/si_units.h"
@@ -10,7 +11,6 @@
 namespace ascent {
 namespace {
 
-constexpr double kStandardGravity = 9.80665;  // m/s^2 per g, as `events` divides
 
 // A kind's SI unit is the first the units table lists; its names are literals (NUL-terminated).
 const char* si_name(units::Kind kind) {
@@ -50,7 +50,7 @@ const char* constraint_unit(std::string_view goal) {
 
 std::string report_text(double si_value, const char* si_unit) {
   ReportValue v = in_report_units(si_unit, si_value);
-  if (std::string_view(si_unit) == "m/s^2") v = {si_value / kStandardGravity, "g"};
+  if (std::string_view(si_unit) == "m/s^2") v = {si_value / kStandardGravity_m_s2, "g"};
   return *v.unit ? fmt::format("{} {}", v.value, v.unit) : fmt::format("{}", v.value);
 }
 

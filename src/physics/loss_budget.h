@@ -63,10 +63,6 @@ inline BudgetedEciState operator/(const BudgetedEciState& a, double k) { return 
 BudgetedEciState eci_budget_derivative(const StageModel& stage, const EnvironmentSettings& environment,
                                        const LaunchFrame& frame, double t, const BudgetedEciState& x);
 
-// The flight loop's view of either kind of integrated state.
-inline const State& flight_state(const State& x) { return x; }
-inline const State& flight_state(const BudgetedState& x) { return x.state; }
-
 inline State flight_derivative(const StageModel& stage, const EnvironmentSettings& environment, double t,
                                const State& x) {
   return equations_of_motion(stage, environment, t, x);

@@ -16,7 +16,7 @@ constexpr std::array<double, kLayers + 1> kBaseGeopotentialM = {0.0,     11000.0
                                                                 47000.0, 51000.0, 71000.0, kTopGeopotentialAltitudeM};
 constexpr std::array<double, kLayers> kLapseK_m = {-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -2.0e-3};
 
-constexpr double kHydrostaticK_m = kStandardGravityM_s2 * kMolarMassKg_kmol / kGasConstantJ_kmolK;  // g0' M0 / R*
+constexpr double kHydrostaticK_m = kStandardGravity_m_s2 * kMolarMassKg_kmol / kGasConstantJ_kmolK;  // g0' M0 / R*
 
 // Table 8 of the 1976 standard: M/M0 against geometric altitude, 80 to 86 km every 0.5 km.
 constexpr double kRatioStartM = 80000.0;

@@ -34,13 +34,13 @@
 
 #include <vector>
 
+#include "base/standard_gravity.h"
 #include "physics/atmosphere_profile.h"
 
 namespace ascent {
 
 namespace us1976 {
 inline constexpr double kEarthRadiusM = 6356766.0;             // r0
-inline constexpr double kStandardGravityM_s2 = 9.80665;        // g0
 inline constexpr double kMolarMassKg_kmol = 28.9644;           // M0
 inline constexpr double kGasConstantJ_kmolK = 8.31432e3;       // R*
 inline constexpr double kTopGeopotentialAltitudeM = 84852.0;   // the top of the seventh layer

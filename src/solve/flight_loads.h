@@ -6,6 +6,7 @@
 
 #include <cstddef>
 
+#include "base/standard_gravity.h"
 #include "flight/flight_plan.h"
 #include "physics/eci_state.h"
 #include "physics/forces.h"
@@ -14,7 +15,6 @@
 
 namespace ascent {
 
-constexpr double kStandardGravity_m_s2 = 9.80665;  // g0: the unit `g` and acceleration_g
 
 // The planar model: thrust along the axis (at alpha to the flight path), drag against the flight
 // path, lift across it.

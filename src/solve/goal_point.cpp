@@ -14,14 +14,18 @@ Injection flown_injection(const EnvironmentSettings& environment, const StateRec
   return injection;
 }
 
+InjectionSite planar_injection_site(const MissionSettings& mission, double rotation_altitude_m) {
+  const LaunchSiteSettings& site = mission.launch_site.value();
+  return InjectionSite{site.latitude_rad, rotation_altitude_m, mission.environment.gravitational_parameter_m3_s2,
+                       mission.environment.earth_radius_m, mission.environment.rotation_rate_rad_s};
+}
+
 Injection injection_at_end(const MissionSettings& mission, const StateRecord& state, double rotation_altitude_m) {
   const LaunchSiteSettings& site = mission.launch_site.value();
   if (mission.flight.model == FlightModel::rotating_earth) {
     return flown_injection(mission.environment, state, site.azimuths_rad.front());
   }
-  const InjectionSite planar{site.latitude_rad, rotation_altitude_m, mission.environment.gravitational_parameter_m3_s2,
-                             mission.environment.earth_radius_m, mission.environment.rotation_rate_rad_s};
-  return injection_at(planar, state, site.azimuths_rad.front());
+  return injection_at(planar_injection_site(mission, rotation_altitude_m), state, site.azimuths_rad.front());
 }
 
 GoalPoint goal_point(const MissionSettings& mission, const TrialFlights& flights, const FlightOutcome& outcome,

@@ -14,9 +14,8 @@ std::vector<Injection> launch_site_injections(const MissionSettings& mission, co
     out.push_back(flown_injection(mission.environment, *summary.final, launch.azimuths_rad.front()));
     return out;
   }
-  const InjectionSite site{launch.latitude_rad, summary.stages.at(launch.rotation_stage_index).end.altitude_m,
-                           mission.environment.gravitational_parameter_m3_s2, mission.environment.earth_radius_m,
-                           mission.environment.rotation_rate_rad_s};
+  const InjectionSite site =
+      planar_injection_site(mission, summary.stages.at(launch.rotation_stage_index).end.altitude_m);
   for (double azimuth_rad : launch.azimuths_rad) out.push_back(injection_at(site, *summary.final, azimuth_rad));
   return out;
 }

@@ -30,10 +30,6 @@ class OptimizationPoint {
   std::optional<MissionSettings> mission_at(const MissionSettings& mission, const std::vector<double>& values,
                                             std::string& problem) const;
 
-  // Whether any variable sits outside the stages and the vehicle: each point then needs its own
-  // flight plan (the launch frame, the environment).
-  bool moves_plan() const { return moves_plan_; }
-
  private:
   struct Variable {
     loader::NumberPath path;

@@ -90,8 +90,9 @@ MissionSettings resolved_settings(const MissionSettings& mission, const Summary&
   }
 
   // In target order, as the solve applies them (solve/trial.h): in the vehicle form each target
-  // starts from every stage's duration as it then stands, and a duration it converged to derives
-  // the later stages' masses again.
+  // starts from the plan as written with the durations earlier targets converged on (a burn
+  // without a duration burns the propellant left), and a duration it converged to derives the
+  // later stages again.
   for (std::size_t k = 0; k < m.targets.size(); ++k) {
     const TargetSettings& target = m.targets[k];
     const TargetResult& result = summary.targets[k];
@@ -102,7 +103,6 @@ MissionSettings resolved_settings(const MissionSettings& mission, const Summary&
     for (std::size_t j = 0; j < target.vary.size(); ++j) {
       values.push_back(MissionValue::stage(target.vary[j].parameter, result.values[j]));
     }
-    if (m.vehicle) m.vehicle = with_motion_durations(*m.vehicle, m.stages);
     if (const std::string problem = set_values(m, values, RangeChecks::none); !problem.empty()) {
       throw std::logic_error("resolved_settings: converged values that do not fly: " + problem);  // they flew
     }

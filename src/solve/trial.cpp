@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "base/circle.h"
 #include "loader/field_table.h"
 #include "loader/si_units.h"
 #include "solve/flight_failure.h"
@@ -32,14 +33,27 @@ double goal_residual(GoalKind kind, double got, double value) {
   if (!loader::goal_spec(kind).circular) return residual;
   // An angle on a circle (raan, argument of perigee, longitude, heading), to (-pi, pi]: 359 deg
   // against a goal of 1 deg misses by -2 deg, not 358.
-  const double wrapped = std::remainder(residual, 2.0 * M_PI);
-  return wrapped == -M_PI ? M_PI : wrapped;
+  return circle_difference_rad(residual);
 }
 
 TargetTrials::TargetTrials(const MissionSettings& mission, std::size_t target_index,
                            const std::vector<StageSettings>& stages, const StoredState& stored, TrialFlights& flights)
     : mission_(mission), target_(mission.targets[target_index]), stored_(stored), flights_(flights), stages_(stages) {
-  if (mission.vehicle) vehicle_ = with_motion_durations(*mission.vehicle, stages);
+  if (mission.vehicle) {
+    // The vehicle's plan as the mission writes it, with the durations the earlier targets
+    // converged on: a burn without a duration still burns all the propellant left, so a trial
+    // that shortens an earlier burn of the same vehicle stage lengthens it. This is the rule a
+    // sweep case and a mission loaded with --set follow; freezing every derived duration (as
+    // the trials did) left that propellant unburnt in the trial only
+    // (issue 23, item 11: Regression.SplitBurnTrialFollowsThePlan).
+    vehicle_ = *mission.vehicle;
+    for (std::size_t k = 0; k < target_index; ++k) {
+      for (const TargetVariable& v : mission.targets[k].vary) {
+        if (v.parameter.field != StageField::duration) continue;
+        vehicle_->motion.at(v.parameter.stage_index).duration_s = stages.at(v.parameter.stage_index).duration_s;
+      }
+    }
+  }
   for (const TargetVariable& v : target_.vary) varied_.push_back(MissionValue::stage(v.parameter, v.start));
   result_.residuals.assign(target_.goals.size(), std::numeric_limits<double>::quiet_NaN());
   for (const TargetGoal& goal : target_.goals) reads_injection_ = reads_injection_ || loader::goal_spec(goal.kind).reads_injection;

@@ -76,8 +76,8 @@ class TargetTrials {
   StoredState stored_;
   TrialFlights& flights_;
   std::vector<StageSettings> stages_;  // the trial's copy
-  // The mission's vehicle with every stage's duration as the solve has it: a trial that varies one
-  // burn's duration leaves every other stage's duration where it is.
+  // The mission's vehicle, its plan as written plus the durations earlier targets converged on: a
+  // burn without a duration burns the propellant left in every trial, as in a sweep case.
   std::optional<VehicleSettings> vehicle_;
   std::vector<MissionValue> varied_;  // one per `vary` path, the trial's value in each
   bool reads_injection_ = false;  // a goal reads the injection: compute it per trial

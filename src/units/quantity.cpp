@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/standard_gravity.h"
+
 namespace ascent::units {
 
 namespace {
@@ -15,7 +17,6 @@ constexpr double kPound = 0.45359237;
 constexpr double kFoot = 0.3048;
 constexpr double kPoundForce = 4.4482216152605;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
-constexpr double kStandardGravity = 9.80665;  // g0, m/s^2 (CGPM 1901), as `events` reports accelerations
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -41,7 +42,7 @@ const std::vector<KindInfo>& all_kinds() {
       {Kind::pressure, "a pressure", {{"Pa"}, {"kPa", 3}}},
       {Kind::density, "a density", {{"kg/m^3"}}},
       {Kind::gravitational_parameter, "a gravitational parameter", {{"m^3/s^2"}, {"km^3/s^2", 9}}},
-      {Kind::acceleration, "an acceleration", {{"m/s^2"}, {"g", 0, kStandardGravity}}},
+      {Kind::acceleration, "an acceleration", {{"m/s^2"}, {"g", 0, kStandardGravity_m_s2}}},
   };
   return kinds;
 }

@@ -156,7 +156,7 @@ class Derivation {
 
 double vehicle_mass_flow_kg_s(const VehicleStageSettings& stage) {
   if (stage.mass_flow_kg_s) return *stage.mass_flow_kg_s;
-  return stage.vacuum_thrust_n / (kIspReferenceGravity_m_s2 * stage.specific_impulse_s.value_or(0.0));
+  return stage.vacuum_thrust_n / (kStandardGravity_m_s2 * stage.specific_impulse_s.value_or(0.0));
 }
 
 double vehicle_ignition_mass_kg(const VehicleSettings& vehicle, std::size_t k) {
@@ -181,10 +181,6 @@ void derive_stages(const VehicleSettings& vehicle, std::vector<StageSettings>& s
   stages = std::move(derived.stages);
 }
 
-void derive_stages(MissionSettings& mission) {
-  if (mission.vehicle) derive_stages(*mission.vehicle, mission.stages);
-}
-
 bool derived_from_vehicle(StageField field) {
   switch (field) {
     case StageField::initial_mass:
@@ -202,11 +198,5 @@ bool derived_from_vehicle(StageField field) {
   return false;
 }
 
-VehicleSettings with_motion_durations(VehicleSettings vehicle, const std::vector<StageSettings>& stages) {
-  for (std::size_t i = 0; i < vehicle.motion.size() && i < stages.size(); ++i) {
-    vehicle.motion[i].duration_s = stages[i].duration_s;
-  }
-  return vehicle;
-}
 
 }  // namespace ascent

@@ -17,12 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "base/standard_gravity.h"
 #include "settings/mission_settings.h"
 
 namespace ascent {
-
-// g0, the gravity that turns a specific impulse in seconds into an exhaust speed.
-constexpr double kIspReferenceGravity_m_s2 = 9.80665;
 
 // A vehicle stage's propellant flow: as given, or T_vac / (g0 I_sp).
 double vehicle_mass_flow_kg_s(const VehicleStageSettings& stage);
@@ -55,20 +53,13 @@ DerivedVehicle derive_vehicle(const VehicleSettings& vehicle, const std::vector<
 
 // In the vehicle form, the stage values the vehicle sets (initial mass, mass flow, thrust, thrust
 // ratio, diameter): a target or a sweep must vary the vehicle instead. A stage's duration and
-// tilt stay the mission's, and a changed duration is derived again (with_motion_durations).
+// tilt stay the mission's, and a changed duration is derived again (set_values() writes it into
+// the vehicle's plan).
 bool derived_from_vehicle(StageField field);
-
-// The vehicle with each stage of motion's plan taking its duration from `stages` (what a target
-// or a sweep has written there), so that derive_vehicle() carries the propellant a shortened burn
-// leaves into the later stages' masses.
-VehicleSettings with_motion_durations(VehicleSettings vehicle, const std::vector<StageSettings>& stages);
 
 // `stages` re-derived from `vehicle`. Throws std::invalid_argument with the problem
 // ("burn1.duration: ...; expected ...") when they cannot be (the loader rejects such missions, so
 // only a change made after loading can cause it); `stages` is then unchanged.
 void derive_stages(const VehicleSettings& vehicle, std::vector<StageSettings>& stages);
-
-// mission.stages re-derived from mission.vehicle, if it has one; throws as above.
-void derive_stages(MissionSettings& mission);
 
 }  // namespace ascent

@@ -40,8 +40,10 @@ template <class X>
 struct Recorder {
   std::vector<Row>* rows;
   void operator()(std::size_t i, double stage_time, double time, const X& x) const {
-    rows->push_back({i, stage_time, time, flight_state(x)});
+    rows->push_back({i, stage_time, time, planar(x)});
   }
+  static const State& planar(const State& x) { return x; }
+  static const State& planar(const BudgetedState& x) { return x.state; }
 };
 
 void expect_bitwise(const State& a, const State& b) {

@@ -146,7 +146,7 @@ TEST(LoadValues, EveryKeyInOtherUnits) {
   EXPECT_EQ(m.expect->final->mass->value, 10000 * kPound);
   EXPECT_EQ(m.expect->targets[1].values[0].value, 150.0);
   EXPECT_TRUE(m.expect->expect_failure);
-  EXPECT_EQ(m.expect->reason_substring, "mass");
+  EXPECT_EQ(m.expect->reason_substring, "out of range");
 }
 
 TEST(LoadValues, TheSchemaCommentIsJustAComment) {

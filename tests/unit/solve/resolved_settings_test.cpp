@@ -152,11 +152,11 @@ TEST(ResolvedSettings, AVehicleDurationTargetFliesTheSameFlight) {
   expect_same_flight(solved, again);
 }
 
-TEST(ResolvedSettings, ALaterBurnOfTheSameVehicleStageKeepsItsDuration) {
+TEST(ResolvedSettings, ALaterBurnOfTheSameVehicleStageBurnsWhatIsLeft) {
   // The second stage burnt in two stages of motion, the first of them for a duration a target
-  // solves: the solve keeps burn2b's duration as it stood (solve/trial.h: every duration is
-  // taken from the stages as they stand), so a shorter burn2a leaves propellant that coast2
-  // drops with the stage. Derived afresh, burn2b would burn it all: another flight.
+  // solves: burn2b has no duration, so it burns all the propellant burn2a leaves, in every trial
+  // as in a sweep case and a mission loaded with --set (solve/trial.h; issue 23, item 11: the
+  // trials used to freeze burn2b at its loaded duration). The resolved mission flies the same.
   std::string text = file_text(kSource + "/missions/vehicle/table6-problem-1.yaml");
   text = text.substr(0, text.find("targets:"));
   const std::string burn2 = "  - id: burn2\n    vehicle_stage: second\n    intervals: 10\n";
@@ -171,7 +171,7 @@ TEST(ResolvedSettings, ALaterBurnOfTheSameVehicleStageKeepsItsDuration) {
   ASSERT_LT(solved.targets[0].values[0], 60.0);
   const MissionSettings r = resolved_settings(m, solved, kFolder);
   EXPECT_EQ(r.stages[2].duration_s, solved.targets[0].values[0]);
-  EXPECT_EQ(r.stages[3].duration_s, m.stages[3].duration_s);  // burn2b as loaded
+  EXPECT_GT(r.stages[3].duration_s, m.stages[3].duration_s);  // burn2b burns what burn2a left
   const Summary again = solve_mission(load_mission_text(resolved_mission_yaml(r), "r.yaml"));
   ASSERT_TRUE(again.ok()) << again.reason;
   expect_same_flight(solved, again);

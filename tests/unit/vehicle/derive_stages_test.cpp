@@ -211,22 +211,16 @@ TEST(DeriveStages, ProblemsNameTheStageOfMotionAndKey) {
             "drop: first was dropped at the start of burn2; a vehicle stage still attached at the start of coast2");
 }
 
-TEST(DeriveStages, MissionSettingsAreDerivedAgainAfterAChange) {
-  MissionSettings m;
-  m.stages = motion_ids(4);
-  m.vehicle = table6();
-  derive_stages(m);
-  const double before = m.stages[3].initial_mass_kg;
-  m.vehicle->payload_kg = 12000 * kLb;
-  derive_stages(m);
-  expect_rel(m.stages[3].initial_mass_kg, before + 2000 * kLb, "the payload-only coast");
-  m.vehicle->motion[1].duration_s.reset();
-  EXPECT_THROW(derive_stages(m), std::invalid_argument);
-  MissionSettings raw;  // no vehicle: nothing to derive, nothing changes
-  raw.stages = motion_ids(1);
-  raw.stages[0].initial_mass_kg = 5.0;
-  derive_stages(raw);
-  EXPECT_EQ(raw.stages[0].initial_mass_kg, 5.0);
+TEST(DeriveStages, StagesAreDerivedAgainAfterAChange) {
+  std::vector<StageSettings> stages = motion_ids(4);
+  VehicleSettings vehicle = table6();
+  derive_stages(vehicle, stages);
+  const double before = stages[3].initial_mass_kg;
+  vehicle.payload_kg = 12000 * kLb;
+  derive_stages(vehicle, stages);
+  expect_rel(stages[3].initial_mass_kg, before + 2000 * kLb, "the payload-only coast");
+  vehicle.motion[1].duration_s.reset();
+  EXPECT_THROW(derive_stages(vehicle, stages), std::invalid_argument);
 }
 
 }  // namespace
