@@ -1,6 +1,8 @@
 #include "physics/rotating_earth.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "physics/aerodynamics.h"
 #include "physics/atmosphere.h"
@@ -41,6 +43,46 @@ LocalFrame local_frame(const Vec3& r) {
   return f;
 }
 
+namespace {
+
+// R u for the unit vector u, with |R u| == R exactly as norm() rounds it, so that the pad's
+// altitude |r| - R is 0, not the one ulp of R (9e-13 km) that R u alone gave (issue 23, item 11).
+// sqrt rounds to R for a window of sums |r|^2 about 1.5 ulps of R^2 wide, so the search steps
+// the largest component by ulps (0, -1, 1, ... 4) and the other two by half an ulp of R^2 in
+// their squares at a time (0, -1, 1, ... 8 steps; an ulp of a small component would be lost in
+// the sum's rounding near a pole), and keeps the first point on the sphere. It moves the pad by
+// nanometres; a 200 000-pad grid on three radii needs at most 137 tries
+// (tests/unit/physics/pad_altitude_test.cpp). Should none hit, R u stays.
+Vec3 on_sphere(const Vec3& u, double radius) {
+  const Vec3 r0 = radius * u;
+  if (norm(r0) == radius) return r0;
+  double Vec3::*axes[] = {&Vec3::x, &Vec3::y, &Vec3::z};
+  std::sort(std::begin(axes), std::end(axes),
+            [&](double Vec3::*a, double Vec3::*b) { return std::fabs(r0.*a) > std::fabs(r0.*b); });
+  const double square = radius * radius;
+  const double half_ulp_of_square = (std::nextafter(square, HUGE_VAL) - square) / 2.0;
+  const auto fine = [&](double c) { return c != 0.0 ? half_ulp_of_square / (2.0 * std::fabs(c)) : 0.0; };
+  const double step1 = fine(r0.*axes[1]);
+  const double step2 = fine(r0.*axes[2]);
+  const auto offset = [](int n) { return n % 2 != 0 ? -(n + 1) / 2 : n / 2; };  // 0, -1, 1, -2, 2, ...
+  for (int a = 0; a < 9; ++a) {
+    double major = r0.*axes[0];
+    for (int k = offset(a); k != 0; k += k > 0 ? -1 : 1) major = std::nextafter(major, k > 0 ? HUGE_VAL : -HUGE_VAL);
+    for (int b = 0; b < 17; ++b) {
+      for (int c = 0; c < 17; ++c) {
+        Vec3 r = r0;
+        r.*axes[0] = major;
+        r.*axes[1] = r0.*axes[1] + offset(b) * step1;
+        r.*axes[2] = r0.*axes[2] + offset(c) * step2;
+        if (norm(r) == radius) return r;
+      }
+    }
+  }
+  return r0;
+}
+
+}  // namespace
+
 LaunchFrame launch_frame(double latitude_rad, double longitude_rad, double azimuth_rad, double earth_radius_m) {
   const Vec3 up{std::cos(latitude_rad) * std::cos(longitude_rad), std::cos(latitude_rad) * std::sin(longitude_rad),
                 std::sin(latitude_rad)};
@@ -51,7 +93,7 @@ LaunchFrame launch_frame(double latitude_rad, double longitude_rad, double azimu
   frame.north = local.north;
   frame.downrange = std::sin(azimuth_rad) * local.east + std::cos(azimuth_rad) * local.north;
   frame.plane_normal = cross(local.up, frame.downrange);
-  frame.position_m = earth_radius_m * local.up;
+  frame.position_m = on_sphere(local.up, earth_radius_m);
   frame.azimuth_rad = azimuth_rad;
   return frame;
 }
