@@ -20,7 +20,8 @@ namespace ascent {
 template <class X>
 bool fails_to_lift_off(const FlightPlan& plan, std::size_t first, const X& start) {
   const State at = flight_view(plan, start);
-  // On the ground: exactly 0 in the planar model; the 3-D pad is at |r0| = R to rounding.
+  // On the ground: altitude 0, exactly in the planar model and on the 3-D pad (launch_frame puts
+  // it at |r0| == R); the 3-D test keeps a micrometre of slack for a start written by hand.
   const bool on_ground = eci(start) != nullptr ? std::fabs(at.altitude_m) <= 1e-6 : at.altitude_m == 0.0;
   if (!(at.speed_m_s == 0.0 && on_ground)) return false;  // not at rest on the ground
   const X d = flight_derivative(plan, plan.stages[first].model, 0.0, start);
