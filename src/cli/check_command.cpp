@@ -16,6 +16,7 @@
 #include "cli/atomic_file.h"
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
+#include "cli/mission_warnings.h"
 #include "cli/sweep_command.h"
 #include "loader/load_mission.h"
 #include "solve/solve_mission.h"
@@ -70,6 +71,7 @@ FileVerdict check_file(const std::string& file) {
   MissionSettings mission;
   try {
     mission = load_mission_file(file);
+    print_mission_warnings(mission);
   } catch (const InputError& error) {
     return {Verdict::invalid, error.what(), {}};
   }

@@ -40,6 +40,9 @@ struct FlightOutcome {
   EciState eci;                 // 3-D: the state itself there
   IntegrationCounts counts;
   GuidanceOutcome guidance;     // a guided flight's cutoff, or why guidance failed
+  // integration_failed because the stage used up its steps: the cap it reached (see
+  // IntegratorSettings::max_steps_per_stage); 0 otherwise.
+  std::size_t step_cap_reached = 0;
 };
 
 // An observer that sees nothing: trial flights use it, so they cost only the integration.
