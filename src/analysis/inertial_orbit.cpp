@@ -68,7 +68,8 @@ Injection injection_from_eci(double mu_m3_s2, double earth_radius_m, const Vec3&
   const Vec3 e_vec = cross(v, h) / mu_m3_s2 - u;
   const double eccentricity = norm(e_vec);
   out.eccentricity = eccentricity;
-  if (h_norm == 0.0) {  // radial: no orbit plane, so no inclination, node or angle within it
+  // Radial (h at rounding level): no orbit plane, so no inclination, node or angle within it.
+  if (!(h_norm >= kPlaneMinSinRadial * radius_m * speed_m_s)) {
     out.inclination_rad = kNaN;
     return out;  // raan, argument of perigee and true anomaly stay NaN
   }

@@ -6,9 +6,9 @@
 // property of the state itself, psi == pi/2 bit for bit, and a flight re-started from a stored
 // state (the solver's STORE) knows whether the pitch-over is still to come without a flag: the
 // kick makes psi < pi/2 (the loader requires 0 < angle < pi/2). A tilt window that opens before
-// the pitch-over also ends the vertical rise, and the pitch-over then never happens (the loader
-// rejects a time-triggered pitch-over after such a window; for an altitude trigger it is the
-// mission's choice).
+// the pitch-over also ends the vertical rise, and the pitch-over then never happens: the loader
+// rejects a time-triggered pitch-over after such a window, and an altitude-triggered one beside
+// any tilt window or attitude table (issue 23: it was silently dropped when the window came first).
 #pragma once
 
 #include <cmath>

@@ -69,7 +69,8 @@ class Checker {
   }
 
   // A tilt window that opens before a timed pitch-over ends the vertical rise, so the pitch-over
-  // would never happen (flight/pitch_over.h): say so rather than fly something else. In the 3-D
+  // would never happen (flight/pitch_over.h): say so rather than fly something else. A pitch-over
+  // by altitude beside any steering is refused for the same reason. In the 3-D
   // model an attitude stage ends the rise where it starts, likewise; on the first stage it leaves
   // no rise at all, whatever triggers the pitch-over.
   void pitch_over_before_tilt() const {
@@ -83,7 +84,22 @@ class Checker {
                                 m_.stages.front().id),
                     "launch.pitch_over only where the flight starts with a vertical rise");
     }
-    if (!p->time_s) return;
+    if (!p->time_s) {
+      // Issue 23: an altitude reached after a window has opened was silently dropped. Whether the
+      // altitude comes first is known only in flight (and moves with every trial of a target), so
+      // the combination is refused: the time form, checked below, says the same thing exactly.
+      for (const StageSettings& s : m_.stages) {
+        if (!s.tilt && !s.attitude) continue;
+        fail_semantic(pitch.place_of("altitude"), pitch.path_of("altitude"),
+                      fmt::format("{} beside the {} of {} (which ends the vertical rise when it starts steering, "
+                                  "and a pitch-over not yet reached then never happens)",
+                                  pitch.member("altitude")->written, s.tilt ? "tilt window" : "attitude table", s.id),
+                      "a pitch-over by time (launch.pitch_over.time, before every tilt window opens) in a flight "
+                      "that steers, or no tilt or attitude beside a pitch-over by altitude: whether an altitude "
+                      "comes before a window opens is known only in flight");
+      }
+      return;
+    }
     double stage_start_s = 0.0;
     for (const StageSettings& s : m_.stages) {
       if (s.attitude && stage_start_s < *p->time_s) {
@@ -195,6 +211,15 @@ class Checker {
     if (t.start_s < 0.0) {
       fail_key(r, "start", shown(r, "start", t.start_s, Kind::time),
                "a start of 0 s or more, counted from the start of " + s.id);
+    }
+    if (stage_start_s == 0.0 && t.start_s == 0.0) {
+      // Issue 23: a window open at launch has no vertical rise before it. Eq. (18) then turns the
+      // thrust off a velocity that grows from zero (psi is pi/2 only by the launch branch, and in
+      // 3-D v_rel's direction at the first instant is rounding), so the integrator's first step
+      // picks the trajectory. Both models need the rise the report's missions fly.
+      fail_key(r, "start", shown(r, "start", t.start_s, Kind::time) + " (the tilt window opens at launch)",
+               "a start after 0 s: the rocket rises vertically until the window opens, which gives the tilt a "
+               "velocity to turn (with none, the first integration step would choose the trajectory)");
     }
     const double end_s = t.start_s + t.duration_s;
     if (!tilt_window_fits(t, s.duration_s)) {

@@ -185,6 +185,20 @@ void write_summary_json(JsonWriter& out, const Summary& summary, const MissionSe
   } else {
     out.null();
   }
+  // Where a flight that hit the ground came down (the contract's 3-D section), only then.
+  if (summary.impact) {
+    const Impact& impact = *summary.impact;
+    out.key("impact").begin_object();
+    out.key("time_s").value(impact.time_s);
+    if (summary.flight_model == FlightModel::rotating_earth) {
+      out.key("latitude_deg").value(degrees_for_output(impact.latitude_rad));
+      out.key("longitude_deg").value(degrees_for_output(impact.longitude_rad));
+    } else {
+      out.key("range_km").value(impact.range_m / 1000.0);
+    }
+    out.key("speed_km_s").value(impact.speed_m_s / 1000.0);
+    out.end_object();
+  }
   // Of the final flight, so only there when it completed.
   if (summary.budget) {
     out.key("budget");

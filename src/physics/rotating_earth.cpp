@@ -10,6 +10,13 @@
 namespace ascent {
 namespace {
 
+// v_p/|v_p|, v_rel's direction within the launch plane; zero when v_rel has no part in it.
+Vec3 in_plane_direction(const LaunchFrame& frame, const Vec3& v_rel) {
+  const Vec3 in_plane = v_rel - dot(v_rel, frame.plane_normal) * frame.plane_normal;
+  const double size = norm(in_plane);
+  return size > 0.0 ? in_plane / size : Vec3{0.0, 0.0, 0.0};
+}
+
 // The body axis by the steering rule in force (see the header).
 Vec3 body_axis(const StageModel& stage, const LaunchFrame& frame, double t, const Vec3& r, const Vec3& up,
                const Vec3& v_rel, bool vertical) {
@@ -20,10 +27,8 @@ Vec3 body_axis(const StageModel& stage, const LaunchFrame& frame, double t, cons
     return std::cos(theta) * (std::sin(beta) * local.east + std::cos(beta) * local.north) + std::sin(theta) * local.up;
   }
   if (vertical) return up;
-  const Vec3 in_plane = v_rel - dot(v_rel, frame.plane_normal) * frame.plane_normal;
-  const double size = norm(in_plane);
-  if (!(size > 0.0)) return up;  // no velocity in the launch plane to steer by
-  const Vec3 along = in_plane / size;
+  const Vec3 along = in_plane_direction(frame, v_rel);
+  if (!(norm(along) > 0.0)) return up;  // no velocity in the launch plane to steer by
   const double alpha = stage.has_tilt ? tilt_alpha_rad(stage.tilt, t) : 0.0;
   if (alpha == 0.0) return along;
   return std::cos(alpha) * along - std::sin(alpha) * cross(frame.plane_normal, along);
@@ -116,7 +121,12 @@ EciForceSample eci_forces(const StageModel& stage, const EnvironmentSettings& en
   const double sin_alpha = norm(axis_cross_flow);
   const double cos_alpha = dot(f.body_axis, along);
   const double alpha = std::atan2(sin_alpha, cos_alpha);
-  f.alpha_rad = dot(axis_cross_flow, frame.plane_normal) < 0.0 ? -alpha : alpha;
+  // The sign of (b x v_rel) . p, taken as (b x v_p) . p: the two are equal (v_rel - v_p is along p,
+  // and (b x p) . p = 0), but outside a tilt window b = v_p/|v_p| and v_rel leaves the launch plane
+  // (Coriolis, the turning air), so b x v_rel is normal to p and its p part is rounding: the sign
+  // flickered from step to step, a +-|alpha| sawtooth of the sideslip (issue 23). With b equal to
+  // v_p's direction bit for bit, b x v_p is exactly 0 and |alpha| is reported as it is.
+  f.alpha_rad = dot(cross(f.body_axis, in_plane_direction(frame, v_rel)), frame.plane_normal) < 0.0 ? -alpha : alpha;
   Vec3 force = f.thrust_n * f.body_axis;
   if (!(air.density_kg_m3 > 0.0)) {
     f.mach = std::nan("");

@@ -102,6 +102,13 @@ LossBudget loss_budget(const std::vector<StageSettings>& stages, const LossInteg
   return budget;
 }
 
+// A failed final flight still completed the stages before the one it failed in: their ends, as a
+// flight that completes reports them (the contract's ground impact).
+void add_completed_stage_ends(const std::vector<StageSettings>& stages, const std::vector<StateRecord>& stage_ends,
+                              const FlightOutcome& outcome, Summary& summary) {
+  for (std::size_t i = 0; i < outcome.stage_index; ++i) summary.stages.push_back({stages[i].id, stage_ends[i], std::nullopt});
+}
+
 // The final flight without details: the bare state, flown to the same numbers, each stage's end
 // recorded; or the last trial's, when that was this very flight (solve/trial_flights.h).
 void fly_final_states(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
@@ -119,6 +126,7 @@ void fly_final_states(const MissionSettings& mission, const std::vector<StageSet
   const FlightOutcome outcome = fly_model(plan, 0, stages.size() - 1, FlightStart{}, observe);
   if (outcome.termination != Termination::ok) {
     fail_flight(summary, mission, outcome, "");
+    add_completed_stage_ends(stages, stage_ends, outcome, summary);
     return;
   }
   for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, stage_ends[i], std::nullopt});
@@ -133,6 +141,19 @@ void add_stage_orbits(const MissionSettings& mission, Summary& summary) {
 }
 
 }  // namespace
+
+void add_stage_ends_before_impact(const MissionSettings& mission, const std::vector<StageSettings>& stages,
+                                  Summary& summary) {
+  const FlightPlan plan = make_flight_plan(mission, stages);
+  std::vector<StateRecord> stage_ends(stages.size());
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
+    stage_ends[i] = state_record(plan, i, stage_time_s, time_s, x);
+  };
+  const FlightOutcome outcome = fly_model(plan, 0, stages.size() - 1, FlightStart{}, observe);
+  if (outcome.termination != Termination::ground_impact) return;  // not the trial's flight after all
+  add_completed_stage_ends(stages, stage_ends, outcome, summary);
+  add_stage_orbits(mission, summary);
+}
 
 void fly_final_flight(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
                       const SolveObservers& observers, Summary& summary) {
@@ -163,6 +184,8 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   summary.angle_of_attack_warnings = fit_range.warnings();
   if (outcome.termination != Termination::ok) {
     fail_flight(summary, mission, outcome, "");
+    add_completed_stage_ends(stages, stage_ends, outcome, summary);
+    add_stage_orbits(mission, summary);
     return;
   }
   for (std::size_t i = 0; i <= last; ++i) summary.stages.push_back({stages[i].id, stage_ends[i], std::nullopt});

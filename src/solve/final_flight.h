@@ -19,4 +19,10 @@ namespace ascent {
 void fly_final_flight(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
                       const SolveObservers& observers, Summary& summary);
 
+// A solve whose target failed by a ground impact in a trial: the stage ends that trial's flight
+// completed, flown again from launch with `stages` as it wrote them (a flight is a pure function
+// of its plan and start), into the summary's `stages` (the contract's ground impact).
+void add_stage_ends_before_impact(const MissionSettings& mission, const std::vector<StageSettings>& stages,
+                                  Summary& summary);
+
 }  // namespace ascent

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "physics/rotating_earth.h"
+
 namespace ascent {
 namespace {
 
@@ -24,6 +26,26 @@ std::string what_happened(const FlightOutcome& outcome) {
                      outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0);
 }
 
+// The ground-impact state as the summary's `impact`: in 3-D the point below it on the Earth as it
+// has turned by then (the same latitude and longitude as a trajectory row's, fill_eci_record).
+Impact impact_of(const MissionSettings& mission, const FlightOutcome& outcome) {
+  Impact impact;
+  impact.time_s = outcome.time_s;
+  impact.speed_m_s = outcome.state.speed_m_s;
+  impact.range_m = outcome.state.range_m;
+  if (mission.flight.model == FlightModel::rotating_earth && mission.launch_site) {
+    const LaunchSiteSettings& site = *mission.launch_site;
+    const LaunchFrame frame = launch_frame(site.latitude_rad, site.longitude_rad, site.azimuths_rad.front(),
+                                           mission.environment.earth_radius_m);
+    StateRecord record;
+    fill_eci_record(mission.environment, frame, outcome.time_s, outcome.eci, record);
+    impact.speed_m_s = record.speed_m_s;
+    impact.latitude_rad = record.latitude_rad;
+    impact.longitude_rad = record.longitude_rad;
+  }
+  return impact;
+}
+
 }  // namespace
 
 std::string trial_failure_text(const MissionSettings& mission, const FlightOutcome& outcome) {
@@ -37,6 +59,7 @@ void fail_flight(Summary& summary, const MissionSettings& mission, const FlightO
   summary.failed_stage = mission.stages[outcome.stage_index].id;
   summary.failed_time_s = outcome.time_s;
   summary.reason = what_happened(outcome) + context;
+  if (outcome.termination == Termination::ground_impact) summary.impact = impact_of(mission, outcome);
 }
 
 }  // namespace ascent

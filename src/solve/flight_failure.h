@@ -16,7 +16,7 @@ std::string trial_failure_text(const MissionSettings& mission, const FlightOutco
 
 // Marks the summary failed by a flight that stopped early. The stage and the time go into their
 // own fields (the messages put them first); the reason says what happened and, in `context`,
-// which flight it was.
+// which flight it was. A ground impact also gives the summary its `impact` (where it came down).
 void fail_flight(Summary& summary, const MissionSettings& mission, const FlightOutcome& outcome,
                  const std::string& context);
 

@@ -43,7 +43,10 @@ Summary solve_mission(const MissionSettings& mission, const SolveObservers& obse
     const bool solved = target.method == TargetMethod::secant
                             ? solve_secant_target(mission, k, trials, observers, summary)
                             : solve_newton_target(mission, k, trials, observers, summary);
-    if (!solved) return summary;
+    if (!solved) {
+      if (summary.impact) add_stage_ends_before_impact(mission, trials.stages(), summary);
+      return summary;
+    }
     trials.set_converged(summary.targets.back().values, stages);
   }
 

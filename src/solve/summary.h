@@ -138,6 +138,16 @@ struct OptimizationProgress {
   double max_violation = 0.0;    // the largest violation over its tolerance (<= 1: every constraint met)
 };
 
+// Where a flight that hit the ground came down: the state of its ground-impact event (the contract's
+// 3-D section). The planar model has a range, the 3-D one a point on the turning Earth.
+struct Impact {
+  double time_s = 0.0;     // from launch
+  double speed_m_s = 0.0;  // air-relative, as every state's speed
+  double range_m = 0.0;    // planar
+  double latitude_rad = 0.0;   // 3-D: geocentric
+  double longitude_rad = 0.0;  // 3-D: Earth-fixed, -pi to pi
+};
+
 struct Summary {
   std::string mission;
   FlightModel flight_model = FlightModel::planar;  // rotating_earth: the 3-D keys are in every state
@@ -147,7 +157,9 @@ struct Summary {
   std::optional<std::string> failed_stage;
   std::optional<double> failed_time_s;
   std::vector<TargetResult> targets;  // every target attempted, in order
-  std::vector<StageEnd> stages;       // of the final flight, when it was flown
+  std::vector<StageEnd> stages;       // of the final flight, when it was flown (the stages it
+                                      // completed, when it failed)
+  std::optional<Impact> impact;       // a flight that failed by ground impact: where
   std::optional<StateRecord> final;   // end of the last stage of the final flight
   std::optional<LossBudget> budget;   // of the final flight
   std::optional<FlightEvents> events; // of the final flight

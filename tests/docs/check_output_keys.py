@@ -28,8 +28,14 @@ from docs_arguments import root_and_ascent
 # (why the run is here, mission, extra arguments to `ascent solve`, what it must produce: a
 # summary.json key path, or the name of an output file)
 EXTRA_RUNS = [
-    ("a failed final flight: reason, stage and time of the failure",
-     "missions/rally6/problem-1.yaml", ["--set", "coast2.duration=5000 s"], "time_s"),
+    ("a failed flight: reason, stage and time of the failure, and the ground impact's point",
+     "missions/rally6/problem-1-dopri5.yaml",
+     ["--set", "burn2.vacuum_thrust=110000 lbf", "--set", "coast2.duration=5000 s"], "impact.range_km"),
+    ("a 3-D flight that hits the ground: its impact point on the turning Earth",
+     "missions/rotating-earth/cape-canaveral-due-east.yaml",
+     ["--set", "integrator.method=dopri5", "--set", "burn2.vacuum_thrust=60000 lbf",
+      "--set", "coast2.duration=5000 s"],
+     "impact.latitude_deg"),
     ("angle-of-attack warnings",
      "tests/fixtures/good/angle-of-attack-warning.yaml", [], "warnings[].start_time_s"),
     ("a capability against a speed floor (the keys ending _km_s)",

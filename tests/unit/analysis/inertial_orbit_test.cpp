@@ -87,6 +87,19 @@ TEST(InertialOrbit, PolarCircle) {
   EXPECT_TRUE(std::isnan(o.true_anomaly_rad));
 }
 
+// The null rule's threshold: |h| below 1e-9 of |r||v| is radial, above it the plane is kept.
+// v at angle 1e-10 rad off r (h/(r v) = sin 1e-10) has none; at 1e-8 rad it has one, and its
+// inclination is the plane's: r on x, v in the x-z plane, so h along -y and i = 90 deg.
+TEST(InertialOrbit, NearlyRadialStateBelowTheThresholdHasNoPlane) {
+  const Injection below = injection_from_eci(kMu, kRadius, {7.0e6, 0.0, 0.0}, {1000.0, 0.0, 1000.0 * 1e-10});
+  EXPECT_TRUE(std::isnan(below.inclination_rad));
+  EXPECT_TRUE(std::isnan(below.raan_rad));
+  EXPECT_TRUE(std::isnan(below.argument_of_perigee_rad));
+  EXPECT_TRUE(std::isnan(below.true_anomaly_rad));
+  const Injection above = injection_from_eci(kMu, kRadius, {7.0e6, 0.0, 0.0}, {1000.0, 0.0, 1000.0 * 1e-8});
+  EXPECT_NEAR(above.inclination_rad, kPi / 2.0, 1e-12);
+}
+
 // r = 7000 km on +x at perigee, v = v_p (0, -cos 30 deg, sin 30 deg), v_p = sqrt(mu (1 + e)/r_p)
 // for e = 0.1: h = (0, -r v_z, r v_y) = r v_p (0, -1/2, -cos 30 deg), cos i = -cos 30 deg, i = 150 deg
 // (retrograde). Node z x h = r v_p (1/2, 0, 0): raan 0, exactly (the y component is 0). At

@@ -15,10 +15,23 @@
 //    without tilt (Eq. 16 with psi = pi/2), to the integration's error;
 //  * environment.j2 turns the orbit's node at the secular rate of first-order theory,
 //    dRAAN/dt = -3/2 n J2 (R/p)^2 cos i (Vallado, Eq. 9-41), to 1 % over ten orbits (the
-//    osculating node also has short-period terms of order J2, 1e-3, that the mean rate omits).
+//    osculating node also has short-period terms of order J2, 1e-3, that the mean rate omits);
+//  * a vertical flight at rotation 0 stays on the radial line through the pad (thrust, gravity
+//    and drag all along it), so its angular momentum is rounding: the contract's null rule
+//    (|h| < 1e-9 |r||v|) leaves its orbit plane null;
+//  * outside a tilt window the body axis is v_rel's direction within the launch plane, so the
+//    angle between it and v_rel is the sideslip of v_rel out of that plane, atan2(|v_rel . p|,
+//    |v_rel - (v_rel . p) p|), computed here from each row's state (to 1e-12 rad: a few roundings
+//    of the two atan2s), and its sign, which only an in-plane angle has, is +;
+//  * a flight that hits the ground: its `impact` is the ground-impact event's state, the last
+//    trajectory row (dopri5 lands on the event: altitude 0 to 1 mm), bit for bit, and its stage
+//    ends are those a successful flight of the same stages reports.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -29,6 +42,8 @@
 #include "flight/fly.h"
 #include "loader/load_mission.h"
 #include "physics/rotating_earth.h"
+#include "output/summary_json.h"
+#include "solve/solve_mission.h"
 #include "solve/trial_flights.h"
 
 namespace ascent {
@@ -266,6 +281,119 @@ TEST(Regression, PitchOverAtATiltStartWasSkippedIn3D) {
   const StateRecord a = stage_ends(m).back();
   EXPECT_NEAR(a.flight_path_angle_rad, b.flight_path_angle_rad, 1e-10);
   EXPECT_NEAR(a.speed_m_s, b.speed_m_s, 1e-9 * b.speed_m_s);
+}
+
+// Issue 23, item 6: the angle-of-attack panel of a 3-D gravity turn showed a +-0.2 deg sawtooth
+// where the report's alpha is 0. The size is real: the thrust follows v_rel's part in the launch
+// plane, and v_rel leaves the plane (Coriolis, the turning air), so the axis and the flow differ by
+// that sideslip. The sign was noise: (b x v_rel) . p is 0 in exact arithmetic there, and its
+// rounding flipped the reported alpha from row to row.
+TEST(Regression, GravityTurnAlphaSignFlickeredWithTheSideslip) {
+  MissionSettings m = load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/gravity-turn/classic.yaml");
+  m.flight.model = FlightModel::rotating_earth;
+  LaunchSiteSettings site;
+  site.latitude_rad = 28.5 * kDeg;
+  site.longitude_rad = -80.6 * kDeg;
+  site.azimuths_rad = {90.0 * kDeg};
+  m.launch_site = site;
+  m.expect.reset();
+  const FlightPlan plan = make_flight_plan(m, m.stages);
+  const Vec3 p = plan.frame.plane_normal;
+  const Vec3 omega = earth_rate(m.environment);
+  SolveObservers observers;
+  std::size_t rows = 0, sideslipping = 0;
+  double largest = 0.0;
+  observers.on_trajectory = [&](const TrajectoryRow& row) {
+    const Vec3 v_rel = row.state.velocity_m_s - cross(omega, row.state.position_m);
+    const double out = dot(v_rel, p);
+    const double sideslip = std::atan2(std::abs(out), norm(v_rel - out * p));
+    if (row.state.altitude_m <= 130.0 + 1e-6) return;  // the vertical rise (b = u), to the pitch-over
+    ++rows;
+    sideslipping += sideslip > 1e-6;
+    largest = std::max(largest, sideslip);
+    EXPECT_GE(row.alpha_rad, 0.0) << "t = " << row.state.time_s;
+    EXPECT_NEAR(row.alpha_rad, sideslip, 1e-12) << "t = " << row.state.time_s;
+  };
+  const Summary s = solve_mission(m, observers);
+  ASSERT_EQ(s.termination, Termination::ok) << s.reason;
+  EXPECT_GT(rows, 200u);
+  EXPECT_GT(sideslipping, rows / 2) << "the flight must leave the plane, or the test shows nothing";
+  std::printf("largest sideslip %.4f deg over %zu rows\n", largest / kDeg, rows);
+}
+
+// Issue 23, item 4: a ground impact's summary had no impact point, and `stages` was empty for the
+// stages that had completed. Both models, both ways a flight fails: the final flight (no target)
+// and a target's trial (Problem 1's own target, at the last stage).
+TEST(Regression, GroundImpactSummaryHadNoImpactPoint) {
+  constexpr double kLbf = 4.4482216152605;  // N
+  for (const char* file : {"/missions/rotating-earth/cape-canaveral-due-east.yaml", "/missions/rally6/problem-1-dopri5.yaml"}) {
+    for (const bool with_target : {false, true}) {
+      SCOPED_TRACE(::testing::Message() << file << (with_target ? ", a trial" : ", the final flight"));
+      MissionSettings m = load_mission_file(std::string(ASCENT_SOURCE_DIR) + file);
+      const bool three_d = m.flight.model == FlightModel::rotating_earth;
+      m.expect.reset();
+      m.integrator.method = IntegratorMethod::dopri5;  // the report's mesh takes 500 s steps on a 5000 s coast
+      if (!with_target) m.targets.clear();  // the file's own tilt, flown as the final flight
+      m.stages[2].vacuum_thrust_n = 60000.0 * kLbf;  // 27 % of burn2's thrust: suborbital
+      const Summary ok = solve_mission(m);  // the same stages with the last coast as written
+      m.stages.back().duration_s = 5000.0;  // long enough to come down
+      SolveObservers observers;
+      std::optional<TrajectoryRow> last;
+      observers.on_trajectory = [&](const TrajectoryRow& row) { last = row; };
+      const Summary s = solve_mission(m, observers);
+      ASSERT_EQ(s.termination, Termination::ground_impact) << s.reason;
+      ASSERT_TRUE(s.impact);
+      ASSERT_EQ(s.stages.size(), m.stages.size() - 1) << "every stage before the last completed";
+      for (std::size_t i = 0; i < s.stages.size(); ++i) {
+        EXPECT_EQ(s.stages[i].id, m.stages[i].id);
+        EXPECT_EQ(s.stages[i].orbit.has_value(), three_d);
+        // The final flight is the reference flight up to there; a trial flew its own tilt.
+        if (!with_target) EXPECT_EQ(s.stages[i].end.speed_m_s, ok.stages.at(i).end.speed_m_s);
+      }
+      EXPECT_EQ(s.impact->time_s, *s.failed_time_s);
+      if (!with_target) {  // the final flight's rows end at the impact
+        ASSERT_TRUE(last);
+        EXPECT_EQ(s.impact->time_s, last->state.time_s);
+        EXPECT_NEAR(last->state.altitude_m, 0.0, 1e-3);
+        EXPECT_EQ(s.impact->speed_m_s, last->state.speed_m_s);
+        if (three_d) {
+          EXPECT_EQ(s.impact->latitude_rad, last->state.latitude_rad);
+          EXPECT_EQ(s.impact->longitude_rad, last->state.longitude_rad);
+        } else {
+          EXPECT_EQ(s.impact->range_m, last->state.range_m);
+        }
+      }
+      const std::string json = summary_json(s, m);
+      const std::size_t at = json.find("\"impact\": {\n    \"time_s\": ");
+      ASSERT_NE(at, std::string::npos) << json;
+      const std::string impact = json.substr(at, json.find('}', at) - at);
+      EXPECT_EQ(impact.find("\"latitude_deg\"") != std::string::npos, three_d) << impact;
+      EXPECT_EQ(impact.find("\"longitude_deg\"") != std::string::npos, three_d) << impact;
+      EXPECT_EQ(impact.find("\"range_km\"") != std::string::npos, !three_d) << impact;
+      EXPECT_NE(impact.find("\"speed_km_s\""), std::string::npos) << impact;
+    }
+  }
+}
+
+// Issue 23, item 3: a vertical flight reported i = 162.83 deg, raan 275.36 deg and argp 196.13 deg,
+// the plane of an angular momentum of rounding. At rotation 0 the flight is radial by symmetry,
+// whatever the latitude and azimuth, so every angle of the plane must be null.
+TEST(Regression, VerticalFlightHadAnOrbitPlaneFromRounding) {
+  MissionSettings m = problem1(28.5, 30.0, 0.0);
+  m.flight.model = FlightModel::rotating_earth;
+  for (StageSettings& stage : m.stages) stage.tilt.reset();
+  m.stages.resize(1);
+  m.targets.clear();
+  const Summary s = solve_mission(m);
+  ASSERT_EQ(s.termination, Termination::ok) << s.reason;
+  ASSERT_EQ(s.injections.size(), 1u);
+  const Injection& i = s.injections.front();
+  EXPECT_NEAR(i.inertial_flight_path_angle_rad, M_PI / 2.0, 1e-9) << "a radial state";
+  EXPECT_TRUE(std::isnan(i.inclination_rad)) << i.inclination_rad;
+  EXPECT_TRUE(std::isnan(i.raan_rad)) << i.raan_rad;
+  EXPECT_TRUE(std::isnan(i.argument_of_perigee_rad)) << i.argument_of_perigee_rad;
+  EXPECT_TRUE(std::isnan(i.true_anomaly_rad)) << i.true_anomaly_rad;
+  EXPECT_FALSE(std::isnan(i.eccentricity)) << "the orbit's size and shape stay";
 }
 
 }  // namespace

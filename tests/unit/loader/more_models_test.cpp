@@ -196,8 +196,11 @@ TEST(MoreModels, IntegratorKeys) {
 }
 
 TEST(MoreModels, PitchOver) {
-  const MissionSettings a =
-      load_mission_text(with_launch("  pitch_over: {altitude: 130 m, flight_path_angle: 89.85 deg}\n"), "m.yaml");
+  // By altitude only in a flight that does not steer (issue 23: see semantic_checks_test.cpp).
+  const std::string untilted =
+      edited(with_launch("  pitch_over: {altitude: 130 m, flight_path_angle: 89.85 deg}\n"),
+             "    tilt:\n      amplitude: -0.001 rad/s\n      start: 10 s\n      duration: 25 s\n", "");
+  const MissionSettings a = load_mission_text(untilted.substr(0, untilted.find("targets:\n")), "m.yaml");
   ASSERT_TRUE(a.launch.pitch_over);
   EXPECT_EQ(*a.launch.pitch_over->altitude_m, 130.0);
   EXPECT_FALSE(a.launch.pitch_over->time_s);

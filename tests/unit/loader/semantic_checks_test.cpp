@@ -57,6 +57,57 @@ TEST(SemanticChecks, TiltWindowsAtTheEdgeOfTheirStage) {
             "m.yaml:17:17: burn1.tilt.duration: found \"0 s\", expected a time greater than 0");
 }
 
+// The fixture flown in 3-D: the same stages over the rotating Earth from Cape Canaveral.
+std::string three_d(const std::string& text) {
+  return edited(text, "name: fixture\n",
+                "name: fixture\nflight: {model: rotating_earth}\nlaunch_site: {latitude: 28.5 deg, azimuth: 90 deg}\n");
+}
+
+TEST(Regression, TiltStartAtLaunchWasAccepted) {
+  const std::string at_launch = edited(minimal_mission(), "      start: 10 s", "      start: 0 s");
+  const std::string expected =
+      "m.yaml:16:14: burn1.tilt.start: found \"0 s\" (the tilt window opens at launch), expected a start after 0 "
+      "s: the rocket rises vertically until the window opens, which gives the tilt a velocity to turn (with none, "
+      "the first integration step would choose the trajectory)";
+  EXPECT_EQ(error_of(at_launch), expected);
+  EXPECT_EQ(kind_of(at_launch), InputError::Kind::semantic);
+  std::string three_d_expected = expected;
+  three_d_expected.replace(7, 2, "18");  // two lines more above the stage
+  EXPECT_EQ(error_of(three_d(at_launch)), three_d_expected);
+  // The same key given by --set is refused alike; the smallest start after launch is not.
+  EXPECT_NE(error_of(minimal_mission(), {{"burn1.tilt.start", "0 s"}}).find("the tilt window opens at launch"),
+            std::string::npos);
+  EXPECT_EQ(error_of(edited(minimal_mission(), "      start: 10 s", "      start: 1e-3 s")), "loaded");
+  // A later stage's window may open at its own start: the rocket is moving by then.
+  EXPECT_EQ(error_of(edited(minimal_mission(), "    intervals: 10\n",
+                            "    intervals: 10\n    tilt: {amplitude: -0.001 rad/s, start: 0 s, duration: 5 s}\n")),
+            "loaded");
+}
+
+TEST(Regression, PitchOverByAltitudeAfterATiltWindowWasDropped) {
+  const std::string launch = "launch:\n  pitch_over: {altitude: 130 m, flight_path_angle: 89.85 deg}\n";
+  const std::string planar = minimal_mission() + launch;
+  const std::string message =
+      "launch.pitch_over.altitude: found \"130 m\" beside the tilt window of burn1 (which ends the vertical rise "
+      "when it starts steering, and a pitch-over not yet reached then never happens), expected a pitch-over by time "
+      "(launch.pitch_over.time, before every tilt window opens) in a flight that steers, or no tilt or attitude "
+      "beside a pitch-over by altitude: whether an altitude comes before a window opens is known only in flight";
+  EXPECT_EQ(error_of(planar), "m.yaml:30:26: " + message);
+  EXPECT_EQ(kind_of(planar), InputError::Kind::semantic);
+  EXPECT_EQ(error_of(three_d(minimal_mission()) + launch), "m.yaml:32:26: " + message);
+  // A tilt window on a later stage ends the rise as well, if the altitude was not reached. (The
+  // fixture's target varies burn1's tilt: without that tilt it goes too.)
+  const std::string untilted =
+      edited(minimal_mission(), "    tilt:\n      amplitude: -0.001 rad/s\n      start: 10 s\n      duration: 25 s\n", "");
+  const std::string no_target = untilted.substr(0, untilted.find("targets:\n"));
+  const std::string later =
+      edited(no_target, "    intervals: 10\n", "    intervals: 10\n    tilt: {amplitude: -0.001 rad/s, start: 0 s, duration: 5 s}\n");
+  EXPECT_NE(error_of(later + launch).find("beside the tilt window of coast1"), std::string::npos) << error_of(later + launch);
+  // Without steering, or by time before the window, the pitch-over is the flight's.
+  EXPECT_EQ(error_of(no_target + launch), "loaded");
+  EXPECT_EQ(error_of(minimal_mission() + "launch:\n  pitch_over: {time: 5 s, flight_path_angle: 89.85 deg}\n"), "loaded");
+}
+
 TEST(SemanticChecks, MassAndThrust) {
   const std::string m = minimal_mission();
   // 400000 lb burnt in exactly 120 s: no mass left at the end.
