@@ -1,7 +1,9 @@
 // Eq. (25)-(26): the stationary-Earth injection state corrected for the Earth's rotation, after
 // the fact, as the report does it (a flat-Earth approximation over the ground range: the
 // injection point is taken at the launch latitude). The contract generalises Eq. (25) to any
-// flight-path angle; the correction is an approximation of about 1e-3 on speed.
+// flight-path angle. The correction is an approximation: flown over the rotating Earth, the same tilt
+// gives Problem 1 an inertial speed 1.5 % lower due east, up to 19 % at other azimuths
+// (study/rotation_study.h).
 #pragma once
 
 namespace ascent {

@@ -10,7 +10,8 @@ namespace ascent {
 
 // The final state as an inertial observer sees it (Eq. 25-26, generalised to any flight-path
 // angle) and the two-body orbit it enters, for one launch azimuth (analysis/injection.h). A
-// post-hoc correction, like the report's: an approximation of about 1e-3 on speed.
+// post-hoc correction, like the report's: an approximation, which `ascent rotation-study` measures
+// (for Problem 1 the flown inertial speed is 1.5 % lower due east, up to 19 % at other azimuths).
 struct Injection {
   double launch_azimuth_rad = 0.0;              // a0, from north through east
   double rotation_speed_m_s = 0.0;              // v0 = omega_E (R + y1) cos L0

@@ -57,7 +57,8 @@ CLI::App* add_rotation_study_command(CLI::App& app, RotationStudyOptions& option
   CLI::App* command = app.add_subcommand(
       "rotation-study",
       "How far off is Eq. (25)-(26)? The mission's converged tilt programs flown planar with the post-hoc rotation "
-      "correction and flown in 3-D over the rotating Earth, per launch azimuth (CSV, or --format markdown)");
+      "correction and flown in 3-D over the rotating Earth, per launch azimuth, both solved and flown with dopri5 "
+      "(CSV, or --format markdown)");
   command->add_option("MISSION", options.mission,
                       "A planar mission (default: missions/rally6/problem-1.yaml, from the working directory or else "
                       "from the installed share/ascent)");
@@ -96,8 +97,8 @@ int run_rotation_study_command(const RotationStudyOptions& options) {
     }
     mission.launch_site->latitude_rad = latitude;
   }
-  fmt::print(stderr, "rotation study of {}: {} azimuths at latitude {} deg\n", file, azimuths.size(),
-             mission.launch_site->latitude_rad * 180.0 / kPi);
+  fmt::print(stderr, "rotation study of {}: {} azimuths at latitude {} deg, solved and flown with dopri5 at tolerance {}\n",
+             file, azimuths.size(), mission.launch_site->latitude_rad * 180.0 / kPi, kRotationStudyTolerance);
   try {
     const RotationStudy study = run_rotation_study(mission, azimuths);
     const std::string out =

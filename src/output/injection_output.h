@@ -13,10 +13,12 @@
 
 namespace ascent {
 
-// What every output of the injection says about it.
+// What every output of the injection says about it: what the rotation study (ascent rotation-study,
+// dopri5, README "How far off is Eq. (25)-(26)?") measures the correction to miss.
 inline constexpr std::string_view kInjectionNote =
     "Earth rotation added after the flight (Eq. 25-26), as the report does: the flight itself is computed on a "
-    "stationary Earth, so this is an approximation of about 1e-3 on speed";
+    "stationary Earth, so this is an approximation; flown over the rotating Earth, the same tilt program gives "
+    "Problem 1 an inertial speed 1.5 % lower due east and up to 19 % lower at other azimuths (ascent rotation-study)";
 
 // The 3-D model's (flight: rotating_earth): the rotation is flown, so nothing is approximated after.
 inline constexpr std::string_view kFlownInjectionNote =

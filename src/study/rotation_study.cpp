@@ -78,12 +78,19 @@ MissionSettings rotating_earth_mission(const MissionSettings& fixed, double azim
   return m;
 }
 
-RotationStudy run_rotation_study(const MissionSettings& mission, const std::vector<double>& azimuths_rad) {
+RotationStudy run_rotation_study(const MissionSettings& mission, const std::vector<double>& azimuths_rad,
+                                 double tolerance) {
   if (mission.flight.model != FlightModel::planar) throw std::invalid_argument("run_rotation_study: a 3-D mission");
   if (!mission.launch_site) throw std::invalid_argument("run_rotation_study: a mission without a launch_site");
   if (azimuths_rad.empty()) throw std::invalid_argument("run_rotation_study: no azimuths");
   MissionSettings m = mission;
   m.expect.reset();
+  // Exactly flown (issue 23): on the report's RK4 mesh the 3-D flight's mesh error is larger than
+  // the difference the study measures (at 210 deg the mesh alone moved v_I by 1.46 km/s), so the
+  // tilt is solved and both flights flown with dopri5, whatever the mission's integrator says.
+  m.integrator.method = IntegratorMethod::dopri5;
+  m.integrator.tolerance = tolerance;
+  m.integrator.output_step_s.reset();
   m.launch_site->azimuths_rad = azimuths_rad;
   m.launch_site->azimuth_form = AzimuthForm::list;
 

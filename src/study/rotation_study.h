@@ -9,7 +9,9 @@
 //  (a) planar: that fixed mission flown with launch_site azimuth a, its Eq. (25)-(26) injection;
 //  (b) 3-D: the same fixed mission flown with flight.model = rotating_earth and azimuth a, the
 //      orbit of its flown inertial state (the launch site's rotation_stage has no meaning there).
-// Both fly with the mission's integrator.
+// Both are flown exactly, whatever the mission's integrator: the tilt is solved, and both flights
+// flown, with dopri5 at kRotationStudyTolerance (on Problem 1's RK4 mesh the 3-D flight's own
+// mesh error was larger than the difference measured: issue 23).
 #pragma once
 
 #include <optional>
@@ -22,6 +24,9 @@
 #include "solve/summary.h"
 
 namespace ascent {
+
+// dopri5's tolerance for the study's flights: at 1e-10 and 1e-12 the table's rounded cells agree.
+inline constexpr double kRotationStudyTolerance = 1e-10;
 
 struct RotationStudyRow {
   double azimuth_rad = 0.0;
@@ -44,8 +49,9 @@ class RotationStudyFailed : public std::runtime_error {
 
 // `mission` must be planar and have a launch_site (its latitude is the study's; its azimuths are
 // replaced by `azimuths_rad`); std::invalid_argument otherwise. RotationStudyFailed when the
-// planar solve does not end ok.
-RotationStudy run_rotation_study(const MissionSettings& mission, const std::vector<double>& azimuths_rad);
+// planar solve does not end ok. `tolerance` is dopri5's (the tests compare two).
+RotationStudy run_rotation_study(const MissionSettings& mission, const std::vector<double>& azimuths_rad,
+                                 double tolerance = kRotationStudyTolerance);
 
 // The same fixed mission flown in 3-D at one azimuth (exposed for the tests).
 MissionSettings rotating_earth_mission(const MissionSettings& fixed, double azimuth_rad);

@@ -23,12 +23,12 @@ table="$SCRATCH/runs/list/injection-table.csv"
 summary="$SCRATCH/runs/list/summary.json"
 [[ $(json_field "$summary" 'd["injection"]["launch_azimuth_deg"], d["injection"]["inclination_deg"], d["injection"]["orbit"]') == "(90, 28.5, 'closed')" ]] ||
   fail "summary injection: $(json_field "$summary" 'd["injection"]')"
-[[ $(json_field "$summary" '"approximation of about 1e-3 on speed" in d["injection"]["note"]') == True ]] || fail "no note"
+[[ $(json_field "$summary" '"(ascent rotation-study)" in d["injection"]["note"]') == True ]] || fail "no note"
 row_speed=$(sed -n 2p "$table" | cut -d, -f2)
 [[ $(json_field "$summary" 'repr(d["injection"]["inertial_speed_km_s"])') == "$row_speed" ]] ||
   fail "the first row's speed $row_speed is not the summary's"
 expect_out_contains list "injection, latitude 28.5 deg, rotation speed "
-expect_out_contains list "approximation of about 1e-3 on speed"
+expect_out_contains list "(ascent rotation-study)"
 
 # A failed run writes no injection table.
 run failed "$ASCENT" solve "$MISSION" --out "$SCRATCH/runs/failed" --set targets.1.max_iterations=1

@@ -79,7 +79,7 @@ TEST(InjectionOutput, SummaryObjectHasTheContractsKeysAndTheNote) {
                           "\"inertial_speed_km_s\": 8.2455", "\"inertial_flight_path_angle_rad\": 0",
                           "\"inertial_azimuth_deg\": 90", "\"inclination_deg\": 28.5", "\"semi_major_axis_km\": 7454.5",
                           "\"eccentricity\": 0.125", "\"perigee_altitude_km\": 185.2", "\"apogee_altitude_km\": 1968.5",
-                          "\"period_s\": 6400.5", "\"orbit\": \"closed\"", "approximation of about 1e-3 on speed"}) {
+                          "\"period_s\": 6400.5", "\"orbit\": \"closed\"", "(ascent rotation-study)"}) {
     EXPECT_NE(json.find(key), std::string::npos) << key << " is not in\n" << json;
   }
 }

@@ -161,7 +161,7 @@ TEST(ThreeDOutput, InjectionIsTheFlownStateWithItsOrientation) {
       << injection;
   EXPECT_NE(injection.find(std::string("\"note\": \"") + std::string(kFlownInjectionNote) + "\""), std::string::npos)
       << injection;
-  EXPECT_EQ(injection.find("approximation of about 1e-3"), std::string::npos) << injection;
+  EXPECT_EQ(injection.find("ascent rotation-study"), std::string::npos) << injection;
 }
 
 // The same records, planar: none of the 3-D keys, and the post-hoc note.
