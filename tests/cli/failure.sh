@@ -41,7 +41,12 @@ summary="$outdir/summary.json"
   fail "impact summary: $(json_field "$summary" '(d["status"], d["termination"], d.get("stage"))')"
 # Burn1 ends at 120 s; the fall takes minutes, and the coast ends at 2120 s.
 [[ $(json_field "$summary" '120 < d["time_s"] < 2120') == True ]] || fail "impact time $(json_field "$summary" 'd["time_s"]')"
-[[ $(json_field "$summary" 'd["final"] is None and d["stages"] == []') == True ]] || fail "a failed run has a final state"
+[[ $(json_field "$summary" 'd["final"] is None') == True ]] || fail "a failed run has a final state"
+# Issue 23: the stages it completed (burn1), and where it came down.
+[[ $(json_field "$summary" '[s["id"] for s in d["stages"]]') == "['burn1']" ]] ||
+  fail "a ground impact's completed stages: $(json_field "$summary" 'd["stages"]')"
+[[ $(json_field "$summary" 'sorted(d["impact"]) == ["range_km", "speed_km_s", "time_s"] and d["impact"]["time_s"] == d["time_s"]') == True ]] ||
+  fail "a ground impact's impact: $(json_field "$summary" 'd.get("impact")')"
 cmp -s "$SCRATCH/impact.out" "$summary" || fail "--format json of a failed run differs from its summary.json"
 time_s=$(json_field "$summary" '"{:.6g}".format(d["time_s"])')
 [[ $(grep -c '^ascent: ' "$SCRATCH/impact.err") == 1 ]] || fail "expected one error line: $(err impact)"
