@@ -9,8 +9,9 @@ description: >-
   at t_f = 924.14 s (Betts; PSOPT 7529.661, YAPSS 7529.712, ASSET 7529.749). The steering is a pitch
   and a heading table per stage of motion (23 values with phase4's duration), started from a plain
   guess: pitch falling in straight lines from 89 deg at lift-off to -15 deg at the end, heading due
-  east throughout, phase4 burning 650 s. From there SLSQP first finds a feasible point (the guess
-  misses the apogee by 28000 km), then the optimum: about 7529.594 kg at t_f = 924.144 s.
+  east throughout, phase4 burning 650 s. From there the feasibility phase finds a feasible point
+  (the guess reaches an apogee of 13 562 km against 35 786 km), then SLSQP the optimum: about
+  7529.587 kg at t_f = 924.144 s.
 
 flight:
   model: rotating_earth
@@ -114,10 +115,11 @@ optimize:
     - {at: phase4, raan: 269.8 deg, tolerance: 1e-4 deg}
     - {at: phase4, argument_of_perigee: 130.5 deg, tolerance: 1e-4 deg}
 
-# A regression guard (this program's optimum, 0.118 kg below Betts' 7529.712 kg), and the orbit.
+# A regression guard (this program's optimum, 0.125 kg below Betts' 7529.712 kg; the output of
+# this program, checked independently by cli.reflight), and the orbit.
 expect:
   final:
-    mass: {value: 7529.594 kg, tolerance: 0.05 kg}
+    mass: {value: 7529.587 kg, tolerance: 0.05 kg}
     time: {value: 924.144 s, tolerance: 0.01 s}
   injection:
     semi_major_axis: {value: 24361.14 km, tolerance: 0.1 km}

@@ -11,6 +11,7 @@
 #include "cli/exit_status.h"
 #include "cli/interrupt.h"
 #include "cli/optimization_progress.h"
+#include "cli/sweep_command.h"  // available_cpus()
 #include "loader/load_mission.h"
 #include "loader/mission_yaml.h"
 #include "output/injection_output.h"
@@ -49,6 +50,12 @@ CLI::App* add_solve_command(CLI::App& app, SolveOptions& options) {
   command->add_option("--format", options.format, "What stdout carries: the text report or the summary JSON")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
+  command
+      ->add_option("--jobs", options.jobs,
+                   "Threads flying an optimisation's finite differences (default: the CPUs this process may "
+                   "use); the result is the same for every number")
+      ->type_name("N")
+      ->check(CLI::Range(1u, 4096u));
   return command;
 }
 
@@ -93,6 +100,7 @@ int run_solve(const SolveOptions& options) {
       throw_if_interrupted();
     };
   }
+  observers.gradient_jobs = options.jobs > 0 ? options.jobs : available_cpus();
   const Summary summary = solve_mission(mission, observers);
   if (optimization_log && summary.optimization) optimization_log->finish(*summary.optimization);
   // Also here, should the solver have swallowed the exception: an interrupted run publishes nothing.

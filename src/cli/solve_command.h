@@ -15,6 +15,7 @@ struct SolveOptions {
   std::string out;                // empty: out/<name>
   std::vector<std::string> sets;  // PATH=VALUE, applied in order before validation
   std::string format = "text";    // of stdout: text | json
+  unsigned jobs = 0;              // an optimisation's gradient flights in parallel; 0: the CPUs usable
 };
 
 CLI::App* add_solve_command(CLI::App& app, SolveOptions& options);

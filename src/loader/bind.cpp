@@ -72,7 +72,10 @@ class Binder {
     // them once every stage is bound.
     bind_numbers(r, *mission_block().field("stages")->block, &s);
     if (r.member("tilt")) bind_numbers(r.block("tilt"), *mission_block().field("stages")->block->field("tilt")->block, &s.tilt.emplace());
-    if (const Checked* attitude = r.member("attitude")) s.attitude = this->attitude(*attitude);
+    if (const Checked* attitude = r.member("attitude")) {
+      s.attitude = this->attitude(*attitude);
+      s.attitude->stretch = r.block("attitude").boolean("stretch");
+    }
     return s;
   }
 

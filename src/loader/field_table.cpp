@@ -255,8 +255,8 @@ const BlockSpec& attitude_block() {
       "attitude", "an attitude program", "attitude programs",
       "flight: rotating_earth only, instead of tilt: the body axis's elevation above the local horizontal (pitch) and "
       "the azimuth of its horizontal part from north through east (heading), each linear in stage time between "
-      "nodes and constant outside them. Node times are stage times; they do not move when duration varies, and "
-      "nodes past the stage's end are unused.",
+      "nodes and constant outside them. Node times are stage times (or, with stretch, fractions of the stage's "
+      "duration); without stretch they do not move when duration varies, and nodes past the stage's end are unused.",
       {
           node_table("pitch", "[[time, angle], ...]: the elevation theta of the body axis; node N's angle is the path "
                               "STAGE_ID.attitude.pitch.N.")
@@ -266,6 +266,10 @@ const BlockSpec& attitude_block() {
                                 "STAGE_ID.attitude.heading.N.")
               .defaults_by("the launch azimuth throughout")
               .binds<&AttitudeSettings::heading>(),
+          boolean("stretch",
+                  "true: the node times of both tables are fractions of the stage's duration, from 0 to 1 (plain "
+                  "numbers), so the steering keeps its shape when the duration varies (an optimised burn).")
+              .defaults_to_boolean(false),
       },
       {}, {}, {}};
   return spec;

@@ -94,9 +94,12 @@ Checked nodes(const std::vector<AttitudeNode>& table) {
   return list(std::move(items));
 }
 
+Checked boolean(bool value);
+
 Checked attitude(const AttitudeSettings& a) {
   Checked c = block({{"pitch", nodes(a.pitch)}});
   if (!a.heading.empty()) c.members.emplace_back("heading", nodes(a.heading));
+  if (a.stretch) c.members.emplace_back("stretch", boolean(true));
   return c;
 }
 

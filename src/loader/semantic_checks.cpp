@@ -155,6 +155,18 @@ class Checker {
     for (const char* table : {"pitch", "heading"}) {
       if (const Checked* nodes = block.member(table)) node_times(*nodes, s.id);
     }
+    if (s.attitude && s.attitude->stretch) {
+      for (const char* table : {"pitch", "heading"}) {
+        const Checked* nodes = block.member(table);
+        if (nodes == nullptr) continue;
+        for (const Checked& node : nodes->items) {
+          if (node.items.at(0).number > 1.0) {
+            fail_semantic(node.items[0].place, node.path, node.written + " (past the stage's end, with stretch: true)",
+                          "with stretch: true, a node time as a fraction of " + s.id + "'s duration, from 0 to 1");
+          }
+        }
+      }
+    }
   }
 
   static void node_times(const Checked& table, const std::string& stage_id) {

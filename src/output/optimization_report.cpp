@@ -73,6 +73,7 @@ void write_optimization_json(JsonWriter& out, const OptimizationResult& result, 
   out.end_object();
   out.key("iterations").value(result.iterations);
   out.key("evaluations").value(result.evaluations);
+  out.key("kkt_residual").value(result.kkt_residual);  // null without a point of derivatives
   out.key("variables").begin_array();
   for (const OptimizationVariable& v : result.variables) {
     out.begin_object();
@@ -81,6 +82,12 @@ void write_optimization_json(JsonWriter& out, const OptimizationResult& result, 
     out.key("min").value(v.min);
     out.key("max").value(v.max);
     out.key("at_bound").value(v.at_bound);
+    out.key("multiplier");
+    if (v.multiplier) {
+      out.value(*v.multiplier);
+    } else {
+      out.null();  // free, or no multipliers computed
+    }
     out.key("unit").value(variable_unit(mission, v.path));
     out.end_object();
   }
@@ -99,6 +106,7 @@ void write_optimization_json(JsonWriter& out, const OptimizationResult& result, 
     out.key("violation").value(c.violation);
     out.key("tolerance").value(c.tolerance);
     out.key("met").value(c.met());
+    out.key("multiplier").value(c.multiplier);
     out.key("unit").value(constraint_unit(c.goal));
     out.end_object();
   }
@@ -114,6 +122,7 @@ std::string optimization_text(const OptimizationResult& result, const MissionSet
                                 result.maximize ? "maximize" : "minimize", result.objective,
                                 at.empty() ? "" : " at the end of " + at, result.status, result.iterations,
                                 result.iterations == 1 ? "" : "s", result.evaluations, result.evaluations == 1 ? "" : "s");
+  if (std::isfinite(result.kkt_residual)) out += fmt::format("  kkt_residual = {:.3g}\n", result.kkt_residual);
   // The objective in its SI unit, as a value to paste back (payload in kg, a time in s).
   out += fmt::format("  {} = {}{}\n", result.objective,
                      *objective_si ? fmt::format("{} {}", result.objective_value, objective_si)
@@ -121,22 +130,29 @@ std::string optimization_text(const OptimizationResult& result, const MissionSet
                      point_words(result.status));
 
   // Variables in SI, as a target's values: each is a number of the mission file, in the path's unit.
-  TextTable variables({{"variable", Align::left}, {"value"}, {"min"}, {"max"}, {"at bound", Align::left}});
+  TextTable variables(
+      {{"variable", Align::left}, {"value"}, {"min"}, {"max"}, {"at bound", Align::left}, {"multiplier"}});
   for (const OptimizationVariable& v : result.variables) {
     const char* unit = variable_unit(mission, v.path);
     const auto cell = [unit](double x) { return *unit ? fmt::format("{} {}", x, unit) : fmt::format("{}", x); };
-    variables.add_row({v.path, cell(v.value), cell(v.min), cell(v.max), bound_text(v)});
+    variables.add_row({v.path, cell(v.value), cell(v.min), cell(v.max), bound_text(v),
+                       v.multiplier ? multiplier_text(*v.multiplier, objective_si, unit) : ""});
   }
   out += variables.render("  ");
 
   if (!result.constraints.empty()) {
-    TextTable constraints(
-        {{"constraint", Align::left}, {"value"}, {"violation"}, {"tolerance"}, {"met", Align::left}});
+    TextTable constraints({{"constraint", Align::left},
+                           {"value"},
+                           {"violation"},
+                           {"tolerance"},
+                           {"met", Align::left},
+                           {"multiplier"}});
     for (std::size_t i = 0; i < result.constraints.size(); ++i) {
       const OptimizationConstraint& c = result.constraints[i];
       const char* unit = constraint_unit(c.goal);
       constraints.add_row({constraint_text(c, settings_of(mission, result, i)), report_text(c.value, unit),
-                           report_text(c.violation, unit), report_text(c.tolerance, unit), c.met() ? "yes" : "no"});
+                           report_text(c.violation, unit), report_text(c.tolerance, unit), c.met() ? "yes" : "no",
+                           multiplier_text(c.multiplier, objective_si, unit)});
     }
     out += constraints.render("  ");
   }

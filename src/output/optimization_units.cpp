@@ -1,5 +1,7 @@
 #include "output/optimization_units.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "loader/field_table.h"
@@ -52,6 +54,18 @@ std::string report_text(double si_value, const char* si_unit) {
   ReportValue v = in_report_units(si_unit, si_value);
   if (std::string_view(si_unit) == "m/s^2") v = {si_value / kStandardGravity, "g"};
   return *v.unit ? fmt::format("{} {}", v.value, v.unit) : fmt::format("{}", v.value);
+}
+
+std::string multiplier_text(double multiplier_si, const char* objective_si_unit, const char* constraint_si_unit) {
+  if (!std::isfinite(multiplier_si)) return "-";
+  // One report unit of the constraint in SI (1 km = 1000 m), so the cost is per the unit a
+  // reader thinks in: kg per km of perigee, per kPa of max q.
+  ReportValue one = in_report_units(constraint_si_unit, 1.0);
+  if (std::string_view(constraint_si_unit) == "m/s^2") one = {1.0 / kStandardGravity, "g"};
+  if (std::string_view(constraint_si_unit) == "Pa") one = {1e-3, "kPa"};  // max q is read in kPa
+  const double per = multiplier_si / one.value;
+  const std::string unit = *one.unit ? fmt::format("{}/{}", objective_si_unit, one.unit) : objective_si_unit;
+  return unit.empty() ? fmt::format("{:.6g}", per) : fmt::format("{:.6g} {}", per, unit);
 }
 
 }  // namespace ascent

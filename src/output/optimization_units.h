@@ -29,4 +29,8 @@ const char* constraint_unit(std::string_view goal);
 // shortest round-trip. "6700.25 km", "4 g", "130 s", "0.5" for a dimensionless value.
 std::string report_text(double si_value, const char* si_unit);
 
+// A multiplier (objective SI per constraint SI) per the constraint's report unit: "-42.1 kg/km",
+// "-0.0123 kg/kPa"; "-" when none was computed.
+std::string multiplier_text(double multiplier_si, const char* objective_si_unit, const char* constraint_si_unit);
+
 }  // namespace ascent

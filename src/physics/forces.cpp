@@ -17,7 +17,15 @@ StageModel make_stage_model(const StageSettings& stage) {
   model.has_tilt = stage.tilt.has_value();
   if (stage.tilt) model.tilt = *stage.tilt;
   model.has_attitude = stage.attitude.has_value();
-  if (stage.attitude) model.attitude = *stage.attitude;
+  if (stage.attitude) {
+    model.attitude = *stage.attitude;
+    // Stretched tables: fractions of the duration become stage times here, once per plan, so
+    // the steering, its breakpoints and the plan's comparison all see times.
+    if (model.attitude.stretch) {
+      for (AttitudeNode& node : model.attitude.pitch) node.time_s *= stage.duration_s;
+      for (AttitudeNode& node : model.attitude.heading) node.time_s *= stage.duration_s;
+    }
+  }
   return model;
 }
 

@@ -33,6 +33,10 @@ struct AttitudeNode {
 struct AttitudeSettings {
   std::vector<AttitudeNode> pitch;
   std::vector<AttitudeNode> heading;  // empty: the launch azimuth throughout
+  // The node times are fractions (0 to 1) of the stage's duration: the program keeps its shape
+  // when the duration varies (an optimised burn). The flight's model multiplies them out
+  // (physics/forces.cpp); the settings keep them as written.
+  bool stretch = false;
 };
 
 // One stage of motion (a burn or a coast), as the listing's per-stage arrays hold it.

@@ -1,6 +1,7 @@
 #include "solve/final_flight.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "analysis/angle_of_attack_watch.h"
 #include "analysis/impact_point.h"
@@ -13,6 +14,7 @@
 #include "settings/staging_mass.h"
 #include "solve/flight_failure.h"
 #include "solve/flight_loads.h"
+#include "solve/located_peaks.h"
 #include "solve/goal_point.h"
 
 namespace ascent {
@@ -149,7 +151,16 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   AngleOfAttackWatch fit_range;
   // The warning is about the report's fits (Eq. (7)-(8)); a constant or tabulated model has none.
   const bool fitted_aerodynamics = mission.environment.aerodynamics == AerodynamicsModel::rally6;
+  // The maxima of q and of the acceleration located within steps (solve/located_peaks.h), as an
+  // optimisation's limits read them; the rows' samples remain what trajectory.csv shows.
+  LocatedPeaks<State> planar(plan);
+  LocatedPeaks<EciState> spatial(plan);
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(x.state)>, State>) {
+      planar.observe(i, stage_time_s, time_s, x.state);
+    } else {
+      spatial.observe(i, stage_time_s, time_s, x.state);
+    }
     const StateRecord point = state_record(plan, i, stage_time_s, time_s, x.state);
     stage_ends[i] = point;
     const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x);
@@ -169,6 +180,11 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   summary.final = stage_ends[last];
   summary.budget = loss_budget(stages, losses);
   if (mission.flight.model == FlightModel::rotating_earth) summary.budget->rotation_m_s = losses.rotation_m_s;
+  const bool spatial_model = mission.flight.model == FlightModel::rotating_earth;
+  const LocatedPeak& q = spatial_model ? spatial.dynamic_pressure() : planar.dynamic_pressure();
+  const LocatedPeak& g = spatial_model ? spatial.acceleration() : planar.acceleration();
+  if (q.seen) events.max_dynamic_pressure_pa = {q.value, q.time_s, mission.stages[q.stage_index].id};
+  if (g.seen) events.max_acceleration_g = {g.value / kStandardGravity_m_s2, g.time_s, mission.stages[g.stage_index].id};
   summary.events = events;
   summary.injections = launch_site_injections(mission, summary);
   add_stage_orbits(mission, summary);

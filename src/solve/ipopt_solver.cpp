@@ -7,6 +7,7 @@
 // log on stdout, where the report or --format json goes.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -25,7 +26,12 @@ using Ipopt::Number;
 class ScaledTnlp : public Ipopt::TNLP {
  public:
   ScaledTnlp(ScaledProblem& problem, std::vector<double>& u, double tolerance)
-      : problem_(problem), u_(u), tolerance_(tolerance) {}
+      : problem_(problem), u_(u), tolerance_(tolerance) {
+    weights_ = problem.equality_tolerances();
+    const std::vector<double> inequal = problem.inequality_tolerances();
+    weights_.insert(weights_.end(), inequal.begin(), inequal.end());
+    for (double& w : weights_) w = 1.0 / w;
+  }
 
   bool settled() const { return settled_; }
 
@@ -68,6 +74,7 @@ class ScaledTnlp : public Ipopt::TNLP {
     return evaluated(x, n, false, [&](const ScaledPoint& p) {
       std::copy(p.equal.begin(), p.equal.end(), g);
       std::copy(p.inequal.begin(), p.inequal.end(), g + p.equal.size());
+      for (std::size_t i = 0; i < weights_.size(); ++i) g[i] *= weights_[i];
     });
   }
 
@@ -85,6 +92,8 @@ class ScaledTnlp : public Ipopt::TNLP {
       std::copy(problem_.equal_jacobian().begin(), problem_.equal_jacobian().end(), values);
       std::copy(problem_.inequal_jacobian().begin(), problem_.inequal_jacobian().end(),
                 values + problem_.equal_jacobian().size());
+      for (std::size_t i = 0; i < weights_.size(); ++i)
+        for (Index j = 0; j < n; ++j) values[i * n + j] *= weights_[i];
     });
   }
 
@@ -97,8 +106,8 @@ class ScaledTnlp : public Ipopt::TNLP {
                              Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     if (problem_.stopped()) return false;
-    const ScaledPoint& at = problem_.last();
-    const bool calm = at.measure.flew() && at.feasible() && std::isfinite(previous_) &&
+    const std::optional<ScaledPoint>& at = problem_.last_iterate();
+    const bool calm = at && at->worst_violation <= 0.01 && std::isfinite(previous_) &&  // 1 % of each tolerance
                       std::fabs(objective - previous_) <= tolerance_ * std::fabs(objective);
     calm_ = calm ? calm_ + 1 : 0;
     previous_ = objective;
@@ -130,6 +139,10 @@ class ScaledTnlp : public Ipopt::TNLP {
   ScaledProblem& problem_;
   std::vector<double>& u_;
   double tolerance_;
+  // Each constraint over its tolerance, scaled: IPOPT's one constraint tolerance (constr_viol_tol,
+  // an absolute bound on every constraint) then means a fraction of each constraint's own. Left
+  // to its default 1e-4 in the problem's scales it allowed 638 km of semi-major axis.
+  std::vector<double> weights_;
   double previous_ = std::numeric_limits<double>::quiet_NaN();  // the last iteration's objective
   int calm_ = 0;          // consecutive feasible iterations whose objective moved by at most tolerance
   bool settled_ = false;  // stopped by that test
@@ -173,6 +186,16 @@ SolverEnd run_ipopt(ScaledProblem& problem, std::vector<double>& u, double toler
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
   app->Options()->SetNumericValue("tol", tolerance);
+  app->Options()->SetNumericValue("constr_viol_tol", kSolverTolerance);  // of each tolerance (weights_)
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", kSolverTolerance);
+  // The start is the feasibility phase's feasible point: a small barrier parameter keeps IPOPT's
+  // first steps near it, where the default 0.1 pulls the iterate towards the middle of the bounds
+  // and out of the constraints (two of Delta III's perturbed starts never came back).
+  app->Options()->SetNumericValue("mu_init", 1e-4);
+  // The filter's bound on the constraint violation, theta_max = theta_max_fact * max(1, theta(x0)):
+  // at its default 1e4 IPOPT left the feasible start for points a million tolerances out (two of
+  // Delta III's perturbed starts), whose restoration never returned within the flight budget.
+  app->Options()->SetNumericValue("theta_max_fact", 10.0);
   app->Options()->SetIntegerValue("max_iter", 100000);  // the flight budget stops it first
   if (app->Initialize("") != Ipopt::Solve_Succeeded) return {false, "IPOPT did not initialise"};  // "": no ipopt.opt
   Ipopt::SmartPtr<ScaledTnlp> nlp = new ScaledTnlp(problem, u, tolerance);

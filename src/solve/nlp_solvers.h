@@ -12,18 +12,22 @@
 
 namespace ascent {
 
+// The solvers' constraint tolerances, as a fraction of the user's: well inside them, so that the
+// point reported (the last iterate) meets each constraint to about a thousandth of its
+// tolerance rather than on its edge.
+constexpr double kSolverTolerance = 1e-3;
+
 struct SolverEnd {
   bool converged = false;  // the solver's own test of optimality was met
   std::string words;       // the solver's status, as its documentation names it
 };
 
-// SLSQP. From an infeasible start it first minimises the constraints' least squares (bounds
-// alone) until a point is feasible: from a user's guess far outside the constraints, SLSQP's
-// linearised constraints are otherwise inconsistent and it stalls, while the squares always have a
-// descent direction. `tolerance` is relative on the objective.
+// SLSQP from `u`, which the feasibility phase (solve/feasibility_phase.h) has made feasible where
+// it could. `tolerance` is relative on the objective.
 SolverEnd run_slsqp(ScaledProblem& problem, std::vector<double>& u, double tolerance);
 
-// IPOPT, which has its own restoration phase; `tolerance` is its convergence tolerance `tol`.
+// IPOPT from the same start, each constraint in units of its tolerance; `tolerance` is relative on
+// the objective (the run settles when three feasible iterates keep it).
 SolverEnd run_ipopt(ScaledProblem& problem, std::vector<double>& u, double tolerance);
 
 }  // namespace ascent

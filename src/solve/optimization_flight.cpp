@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "flight/flight_plan.h"
 #include "flight/fly.h"
@@ -9,6 +10,7 @@
 #include "solve/flight_failure.h"
 #include "solve/flight_loads.h"
 #include "solve/goal_point.h"
+#include "solve/located_peaks.h"
 #include "solve/trial_flights.h"
 
 namespace ascent {
@@ -52,18 +54,24 @@ OptimizationMeasure measure_optimization_flight(const MissionSettings& mission) 
   const FlightPlan plan = make_flight_plan(mission, mission.stages);
   const bool limits = has_limits(settings);
   std::vector<StateRecord> ends(mission.stages.size());
-  FlightLoads peak;
+  // The limits' maxima, located within steps (solve/located_peaks.h), as the final flight's
+  // `events` locates them: a bound holds on the maximum the summary reports.
+  LocatedPeaks<State> planar(plan);
+  LocatedPeaks<EciState> spatial(plan);
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
-    const bool at_end = stage_time_s == plan.stages[i].duration_s;
-    if (!at_end && !limits) return;
-    const StateRecord record = state_record(plan, i, stage_time_s, time_s, x);
-    if (at_end) ends[i] = record;
+    if (stage_time_s == plan.stages[i].duration_s) ends[i] = state_record(plan, i, stage_time_s, time_s, x);
     if (!limits) return;
-    const FlightLoads loads = flight_loads(plan, i, stage_time_s, record.mass_kg, x);
-    peak.dynamic_pressure_pa = std::max(peak.dynamic_pressure_pa, loads.dynamic_pressure_pa);
-    peak.acceleration_m_s2 = std::max(peak.acceleration_m_s2, loads.acceleration_m_s2);
+    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, State>) {
+      planar.observe(i, stage_time_s, time_s, x);
+    } else {
+      spatial.observe(i, stage_time_s, time_s, x);
+    }
   };
   const FlightOutcome outcome = fly_model(plan, 0, mission.stages.size() - 1, FlightStart{}, observe);
+  const bool spatial_model = mission.flight.model == FlightModel::rotating_earth;
+  FlightLoads peak;
+  peak.dynamic_pressure_pa = (spatial_model ? spatial.dynamic_pressure() : planar.dynamic_pressure()).value;
+  peak.acceleration_m_s2 = (spatial_model ? spatial.acceleration() : planar.acceleration()).value;
 
   OptimizationMeasure measure;
   if (outcome.termination != Termination::ok) {

@@ -9,7 +9,9 @@
 
 #include "loader/field_table.h"
 #include "loader/si_units.h"
+#include "solve/feasibility_phase.h"
 #include "solve/nlp_solvers.h"
+#include "solve/optimality.h"
 #include "solve/optimization_flight.h"
 #include "solve/optimization_point.h"
 #include "solve/scaled_problem.h"
@@ -18,7 +20,7 @@ namespace ascent {
 namespace {
 
 OptimizationResult result_at(const MissionSettings& mission, const ScaledProblem& problem, const ScaledPoint& point,
-                             const std::string& status) {
+                             const std::string& status, const Optimality* optimality = nullptr) {
   const OptimizeSettings& settings = *mission.optimize;
   OptimizationResult r;
   r.status = status;
@@ -33,7 +35,9 @@ OptimizationResult result_at(const MissionSettings& mission, const ScaledProblem
     const OptimizeVariable& v = settings.vary[j];
     const double slack = 1e-9 * (v.max - v.min);
     r.variables.push_back({v.path, x[j], v.min, v.max, x[j] - v.min <= slack || v.max - x[j] <= slack});
+    if (optimality && r.variables.back().at_bound) r.variables.back().multiplier = optimality->variable_multipliers[j];
   }
+  if (optimality) r.kkt_residual = optimality->kkt_residual;
   for (std::size_t i = 0; i < settings.constraints.size(); ++i) {
     const OptimizeConstraint& c = settings.constraints[i];
     OptimizationConstraint out;
@@ -42,6 +46,7 @@ OptimizationResult result_at(const MissionSettings& mission, const ScaledProblem
     out.value = point.measure.flew() ? point.measure.constraint_values[i] : std::nan("");
     out.violation = point.measure.flew() ? constraint_violation(c, out.value) : std::nan("");
     out.tolerance = c.tolerance;
+    out.multiplier = optimality ? optimality->constraint_multipliers[i] : std::nan("");
     r.constraints.push_back(std::move(out));
   }
   return r;
@@ -74,13 +79,16 @@ std::string worst_constraint_text(const MissionSettings& mission, const Optimiza
                      shown(c.tolerance));
 }
 
+// The contract's bound on the KKT residual for `status: optimal` (interface.md, "Optimal ascent").
+constexpr double kKktTolerance = 1e-4;
+
 const char* method_name(OptimizeMethod method) { return method == OptimizeMethod::ipopt ? "IPOPT" : "NLopt SLSQP"; }
 
 }  // namespace
 
 Summary solve_optimization(const MissionSettings& mission, const SolveObservers& observers) {
   const OptimizeSettings& settings = *mission.optimize;
-  ScaledProblem problem(mission, observers);
+  ScaledProblem problem(mission, observers, observers.gradient_jobs);
   std::vector<double> u = problem.start();
   if (!problem.last().measure.flew()) {
     Summary s;
@@ -91,21 +99,41 @@ Summary solve_optimization(const MissionSettings& mission, const SolveObservers&
     s.optimization = result_at(mission, problem, problem.last(), "failed");
     return s;
   }
-  const SolverEnd end = settings.method == OptimizeMethod::ipopt ? run_ipopt(problem, u, settings.tolerance)
-                                                                 : run_slsqp(problem, u, settings.tolerance);
+  // The feasibility phase first, for both solvers: they start from the point it reaches (or
+  // from the least violated one, where it could not).
+  std::string feasibility_words;
+  if (settings.constraints.size() > 0 && problem.last().worst_violation > 0.01) {
+    const FeasibilityEnd found = find_feasible_point(problem, u, 0.01);
+    feasibility_words = found.words;
+    problem.rethrow_held();
+  }
+  SolverEnd end{false, "max_evaluations"};
+  if (!problem.stopped()) {
+    end = settings.method == OptimizeMethod::ipopt ? run_ipopt(problem, u, settings.tolerance)
+                                                   : run_slsqp(problem, u, settings.tolerance);
+  }
   problem.rethrow_held();
 
-  // The point reported: the solver's last one when it is an optimum; else the best feasible point
-  // flown (not an optimum), else the least infeasible one.
-  std::optional<ScaledPoint> last;
-  if (!problem.budget_spent()) problem.guarded([&] { last = problem.at(u, false); });
-  problem.rethrow_held();
+  // The point reported: the solver's last iterate when it is an optimum, with its multipliers;
+  // else the best feasible point flown (not an optimum), else the least infeasible one.
+  const std::optional<ScaledPoint>& last = problem.last_iterate();
   std::string status, reason;
   Termination termination = Termination::ok;
   const ScaledPoint* reported = nullptr;
+  std::optional<Optimality> optimality;
   if (last && end.converged && last->feasible()) {
-    status = "optimal";
     reported = &*last;
+    optimality = optimality_at(problem, *last, settings);
+    // The contract's first-order test: a solver that stopped where the Lagrangian's gradient is
+    // not zero stopped short of an optimum.
+    if (optimality->kkt_residual <= kKktTolerance) {
+      status = "optimal";
+    } else {
+      status = "not_optimal";
+      termination = Termination::not_optimal;
+      reason = fmt::format("the solver stopped ({}: {}) where the KKT residual is {:.3g}, above {:g}: not an optimum",
+                           method_name(settings.method), end.words, optimality->kkt_residual, kKktTolerance);
+    }
   } else if (problem.best_feasible()) {
     status = problem.budget_spent() ? "max_evaluations" : "failed";
     termination = Termination::not_optimal;
@@ -120,10 +148,12 @@ Summary solve_optimization(const MissionSettings& mission, const SolveObservers&
     termination = Termination::infeasible;
     reported = problem.least_infeasible() ? &*problem.least_infeasible() : &problem.last();
   }
-  OptimizationResult result = result_at(mission, problem, *reported, status);
+  OptimizationResult result = result_at(mission, problem, *reported, status, optimality ? &*optimality : nullptr);
   if (termination == Termination::infeasible) {
-    reason = fmt::format("no feasible point found in {} flight{} ({}: {}); at the least infeasible one, {}",
-                         problem.flights(), problem.flights() == 1 ? "" : "s", method_name(settings.method),
+    reason = fmt::format("no feasible point found in {} flight{} (feasibility phase: {}; {}: {}); at the least "
+                         "infeasible one, {}",
+                         problem.flights(), problem.flights() == 1 ? "" : "s",
+                         feasibility_words.empty() ? "not run" : feasibility_words, method_name(settings.method),
                          problem.budget_spent() ? "max_evaluations" : end.words, worst_constraint_text(mission, result));
   }
 

@@ -1,8 +1,10 @@
 #include "solve/scaled_problem.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "loader/field_table.h"
 #include "solve/trial.h"
@@ -66,8 +68,8 @@ double constraint_violation(const OptimizeConstraint& c, double value) {
   return 0.0;
 }
 
-ScaledProblem::ScaledProblem(const MissionSettings& mission, const SolveObservers& observers)
-    : mission_(mission), settings_(*mission.optimize), observers_(observers), point_(mission) {
+ScaledProblem::ScaledProblem(const MissionSettings& mission, const SolveObservers& observers, unsigned jobs)
+    : mission_(mission), settings_(*mission.optimize), observers_(observers), jobs_(std::max(jobs, 1u)), point_(mission) {
   for (std::size_t i = 0; i < settings_.constraints.size(); ++i) {
     const OptimizeConstraint& c = settings_.constraints[i];
     if (c.form == OptimizeConstraint::Form::limit) {
@@ -139,9 +141,7 @@ ScaledPoint ScaledProblem::fly(const std::vector<double>& u) {
   return f;
 }
 
-ScaledPoint ScaledProblem::measured(const std::vector<double>& u) {
-  if (flights_ >= settings_.max_evaluations) throw BudgetSpent{};
-  ++flights_;
+ScaledPoint ScaledProblem::flown(const std::vector<double>& u, Clock::duration& took) const {
   ScaledPoint f;
   f.u = u;
   std::string problem;
@@ -153,8 +153,49 @@ ScaledPoint ScaledProblem::measured(const std::vector<double>& u) {
   } else {
     f.measure = measure_optimization_flight(*m);
   }
-  flight_time_ += Clock::now() - started;
+  took = Clock::now() - started;
   return f;
+}
+
+ScaledPoint ScaledProblem::measured(const std::vector<double>& u) {
+  if (flights_ >= settings_.max_evaluations) throw BudgetSpent{};
+  ++flights_;
+  Clock::duration took{};
+  ScaledPoint f = flown(u, took);
+  flight_time_ += took;
+  return f;
+}
+
+std::vector<ScaledPoint> ScaledProblem::fly_all(const std::vector<std::vector<double>>& us) {
+  const std::size_t allowed =
+      std::min(us.size(), static_cast<std::size_t>(std::max(0, settings_.max_evaluations - flights_)));
+  std::vector<ScaledPoint> out(allowed);
+  std::vector<Clock::duration> took(allowed);
+  std::vector<std::exception_ptr> failed(allowed);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < allowed;) {
+      try {
+        out[k] = flown(us[k], took[k]);
+      } catch (...) {
+        failed[k] = std::current_exception();
+      }
+    }
+  };
+  const unsigned helpers = static_cast<unsigned>(std::min<std::size_t>(jobs_, allowed)) - (allowed > 0 ? 1 : 0);
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < helpers; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  // In order, as one thread would have met them: the same exception, the same scores.
+  for (std::size_t k = 0; k < allowed; ++k) {
+    if (failed[k]) std::rethrow_exception(failed[k]);
+    ++flights_;
+    flight_time_ += took[k];
+    score(out[k]);
+  }
+  if (allowed < us.size()) throw BudgetSpent{};
+  return out;
 }
 
 void ScaledProblem::score(ScaledPoint& f) {
@@ -209,43 +250,52 @@ void ScaledProblem::score(ScaledPoint& f) {
 
 
 // The derivatives of every scaled function at `at` (which flew), by differences in each variable.
+// The points depend only on `at`, so they are all planned first and flown together (fly_all).
 void ScaledProblem::finite_differences(const ScaledPoint& at) {
   const std::size_t n = at.u.size(), ne = equalities_.size(), ni = inequalities_.size();
   objective_gradient_.assign(n, 0.0);
   equal_jacobian_.assign(ne * n, 0.0);
   inequal_jacobian_.assign(ni * n, 0.0);
-  auto shifted = [&](std::size_t j, double by) {
-    std::vector<double> u = at.u;
-    u[j] += by;
-    return fly(u);
-  };
+  const double h = step_;
+  // Per variable: the two shifts, central (+h, -h) inside the range, else one-sided of second
+  // order into it (d, 2d) at (or near) a bound.
+  std::vector<bool> central(n);
+  std::vector<std::vector<double>> points;
+  for (std::size_t j = 0; j < n; ++j) {
+    central[j] = at.u[j] - h >= 0.0 && at.u[j] + h <= 1.0;
+    const double d = at.u[j] - h < 0.0 ? h : -h;
+    const double shifts[2] = {central[j] ? h : d, central[j] ? -h : 2.0 * d};
+    for (double by : shifts) {
+      points.push_back(at.u);
+      points.back()[j] += by;
+    }
+  }
+  const std::vector<ScaledPoint> flown_points = fly_all(points);
   auto set_column = [&](std::size_t j, const ScaledPoint& a, const ScaledPoint& b, const ScaledPoint& c, double wa, double wb, double wc,
-                        double h) {
-    objective_gradient_[j] = (wa * a.objective + wb * b.objective + wc * c.objective) / h;
-    for (std::size_t i = 0; i < ne; ++i) equal_jacobian_[i * n + j] = (wa * a.equal[i] + wb * b.equal[i] + wc * c.equal[i]) / h;
+                        double step) {
+    objective_gradient_[j] = (wa * a.objective + wb * b.objective + wc * c.objective) / step;
+    for (std::size_t i = 0; i < ne; ++i) equal_jacobian_[i * n + j] = (wa * a.equal[i] + wb * b.equal[i] + wc * c.equal[i]) / step;
     for (std::size_t i = 0; i < ni; ++i)
-      inequal_jacobian_[i * n + j] = (wa * a.inequal[i] + wb * b.inequal[i] + wc * c.inequal[i]) / h;
+      inequal_jacobian_[i * n + j] = (wa * a.inequal[i] + wb * b.inequal[i] + wc * c.inequal[i]) / step;
   };
   for (std::size_t j = 0; j < n; ++j) {
-    const double h = step_;
-    if (at.u[j] - h >= 0.0 && at.u[j] + h <= 1.0) {
-      const ScaledPoint up = shifted(j, h), down = shifted(j, -h);
-      if (up.measure.flew() && down.measure.flew()) {
-        set_column(j, up, down, at, 0.5, -0.5, 0.0, h);
-      } else if (up.measure.flew()) {
-        set_column(j, up, at, at, 1.0, -1.0, 0.0, h);
-      } else if (down.measure.flew()) {
-        set_column(j, at, down, at, 1.0, -1.0, 0.0, h);
+    const ScaledPoint& first = flown_points[2 * j];
+    const ScaledPoint& second = flown_points[2 * j + 1];
+    if (central[j]) {
+      if (first.measure.flew() && second.measure.flew()) {
+        set_column(j, first, second, at, 0.5, -0.5, 0.0, h);
+      } else if (first.measure.flew()) {
+        set_column(j, first, at, at, 1.0, -1.0, 0.0, h);
+      } else if (second.measure.flew()) {
+        set_column(j, at, second, at, 1.0, -1.0, 0.0, h);
       }
       continue;
     }
-    // At (or near) a bound: the one-sided difference of second order, into the range.
     const double d = at.u[j] - h < 0.0 ? h : -h;
-    const ScaledPoint one = shifted(j, d), two = shifted(j, 2.0 * d);
-    if (one.measure.flew() && two.measure.flew()) {
-      set_column(j, one, two, at, 2.0, -0.5, -1.5, d);
-    } else if (one.measure.flew()) {
-      set_column(j, one, at, at, 1.0, -1.0, 0.0, d);
+    if (first.measure.flew() && second.measure.flew()) {
+      set_column(j, first, second, at, 2.0, -0.5, -1.5, d);
+    } else if (first.measure.flew()) {
+      set_column(j, first, at, at, 1.0, -1.0, 0.0, d);
     }
   }
 }
@@ -262,6 +312,7 @@ const ScaledPoint& ScaledProblem::at(const std::vector<double>& u, bool with_der
   if (cached_.measure.flew()) {
     finite_differences(cached_);
     have_good_derivatives_ = true;
+    iterate_ = cached_;
   } else if (!have_good_derivatives_) {
     const std::size_t n = u.size();
     objective_gradient_.assign(n, 0.0);

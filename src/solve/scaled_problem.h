@@ -42,8 +42,16 @@ class ScaledProblem {
   // Thrown out of fly() when max_evaluations flights are spent.
   struct BudgetSpent {};
 
-  // `mission` has an optimize block; it and `observers` must outlive this.
-  ScaledProblem(const MissionSettings& mission, const SolveObservers& observers);
+  // A scaled constraint: which of the mission's, and which side of it.
+  struct Constraint {
+    std::size_t index = 0;  // into the mission's constraints
+    enum class Side { equal, above_min, below_max } side = Side::equal;
+  };
+
+  // `mission` has an optimize block; it and `observers` must outlive this. `jobs` threads fly the
+  // finite differences of a gradient (1: in this thread); the result is the same for any number,
+  // since the flights are pure and scored in one order.
+  ScaledProblem(const MissionSettings& mission, const SolveObservers& observers, unsigned jobs = 1);
 
   std::size_t variables() const { return settings_.vary.size(); }
   std::size_t equalities() const { return equalities_.size(); }
@@ -51,6 +59,12 @@ class ScaledProblem {
   // Each scaled constraint's tolerance (the mission's, over the constraint's scale), in order.
   std::vector<double> equality_tolerances() const { return scaled_tolerances(equalities_); }
   std::vector<double> inequality_tolerances() const { return scaled_tolerances(inequalities_); }
+  const std::vector<Constraint>& equality_constraints() const { return equalities_; }
+  const std::vector<Constraint>& inequality_constraints() const { return inequalities_; }
+  double constraint_scale(std::size_t mission_index) const { return scales_[mission_index]; }
+  double objective_scale() const { return objective_scale_; }
+  // +1 when the objective is minimised, -1 when maximised: objective = sign * value / scale.
+  double objective_sign() const { return settings_.objective.maximize ? -1.0 : 1.0; }
 
   // The start in [0, 1]^n, flown: the objective's scale is taken there.
   std::vector<double> start();
@@ -91,6 +105,10 @@ class ScaledProblem {
   const std::optional<ScaledPoint>& best_feasible() const { return best_feasible_; }
   const std::optional<ScaledPoint>& least_infeasible() const { return least_infeasible_; }
   const ScaledPoint& last() const { return cached_; }
+  // The solver's last iterate: the last point flown with its derivatives (which are those above
+  // until the next such point). It is the point an optimum is reported at: a solver's own "best
+  // point" is the best within the tolerances it was handed, which spends their slack.
+  const std::optional<ScaledPoint>& last_iterate() const { return iterate_; }
 
   std::vector<double> values_at(const std::vector<double>& u) const;  // SI, each within its bounds
   int flights() const { return flights_; }
@@ -98,14 +116,14 @@ class ScaledProblem {
   double seconds_per_flight() const;
 
  private:
-  struct Constraint {
-    std::size_t index = 0;  // into the mission's constraints
-    enum class Side { equal, above_min, below_max } side = Side::equal;
-  };
-
   std::vector<double> scaled_tolerances(const std::vector<Constraint>& constraints) const;
   ScaledPoint fly(const std::vector<double>& u);       // measured, then scored
   ScaledPoint measured(const std::vector<double>& u);  // the flight, counted against the budget
+  // The flight alone, and how long it took: pure, so any thread may fly it.
+  ScaledPoint flown(const std::vector<double>& u, std::chrono::steady_clock::duration& took) const;
+  // Each point flown (on `jobs_` threads), then counted and scored in order; throws BudgetSpent
+  // after scoring those the budget allowed.
+  std::vector<ScaledPoint> fly_all(const std::vector<std::vector<double>>& us);
   void score(ScaledPoint& f);                          // its scaled functions, and the best so far
   void finite_differences(const ScaledPoint& at);
   void progress() const;
@@ -113,6 +131,7 @@ class ScaledProblem {
   const MissionSettings& mission_;
   const OptimizeSettings& settings_;
   const SolveObservers& observers_;
+  unsigned jobs_ = 1;
   OptimizationPoint point_;
   std::vector<double> scales_;  // per mission constraint
   std::vector<double> start_u_;  // the start in [0, 1]: flown at exactly the values written
@@ -134,6 +153,7 @@ class ScaledProblem {
   int iterations_ = 0;
   std::chrono::steady_clock::duration flight_time_{};
   std::optional<ScaledPoint> best_feasible_;
+  std::optional<ScaledPoint> iterate_;
   std::optional<ScaledPoint> least_infeasible_;
 };
 

@@ -51,45 +51,32 @@ void inequalities(unsigned m, double* result, unsigned n, const double* u, doubl
   });
 }
 
-// Half the sum of the squared scaled violations, and its gradient J^T c; stops once feasible.
-double squares(unsigned n, const double* u, double* gradient, void* data) {
-  Context& c = *static_cast<Context*>(data);
-  double value = c.problem.failed_squares();
-  guarded(c, [&] {
-    const ScaledPoint& p = c.problem.at(std::vector<double>(u, u + n), gradient != nullptr);
-    if (gradient) std::fill(gradient, gradient + n, 0.0);
-    if (!p.measure.flew()) return;
-    value = 0.0;
-    auto add = [&](double violation, const double* row) {
-      value += 0.5 * violation * violation;
-      if (gradient)
-        for (unsigned j = 0; j < n; ++j) gradient[j] += violation * row[j];
-    };
-    for (std::size_t i = 0; i < p.equal.size(); ++i) add(p.equal[i], &c.problem.equal_jacobian()[i * n]);
-    for (std::size_t i = 0; i < p.inequal.size(); ++i)
-      if (p.inequal[i] > 0.0) add(p.inequal[i], &c.problem.inequal_jacobian()[i * n]);
-    c.problem.saw_squares(value);
-    if (p.feasible()) nlopt_force_stop(c.opt);  // the optimisation proper starts here
-  });
-  return value;
+// The constraints' tolerances as NLopt is handed them: the user's, scaled, times kSolverTolerance. NLopt
+// keeps the best point within the tolerances it is given; handed the user's own, that point spent
+// their slack (residuals at 47-99 % of them) and its objective with it. The point reported is the
+// last iterate (ScaledProblem::last_iterate()), which SLSQP's quadratic convergence brings far
+// inside these.
+std::vector<double> internal(std::vector<double> tolerances) {
+  for (double& t : tolerances) t *= kSolverTolerance;
+  return tolerances;
 }
 
-nlopt_result solve(Context& c, std::vector<double>& u, nlopt_func f, double tolerance, bool with_constraints) {
+nlopt_result solve(Context& c, std::vector<double>& u, double tolerance) {
   const unsigned n = static_cast<unsigned>(u.size());
   c.opt = nlopt_create(NLOPT_LD_SLSQP, n);
   const std::vector<double> lower(n, 0.0), upper(n, 1.0);
   nlopt_set_lower_bounds(c.opt, lower.data());
   nlopt_set_upper_bounds(c.opt, upper.data());
-  nlopt_set_min_objective(c.opt, f, &c);
+  nlopt_set_min_objective(c.opt, objective, &c);
   // A constraint NLopt refuses (more equalities than variables) would otherwise be dropped
   // silently, and the solver run without it.
   nlopt_result added = NLOPT_SUCCESS;
-  if (with_constraints && c.problem.equalities() > 0) {
-    const std::vector<double> tol = c.problem.equality_tolerances();
+  if (c.problem.equalities() > 0) {
+    const std::vector<double> tol = internal(c.problem.equality_tolerances());
     added = nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), equalities, &c, tol.data());
   }
-  if (added >= 0 && with_constraints && c.problem.inequalities() > 0) {
-    const std::vector<double> tol = c.problem.inequality_tolerances();
+  if (added >= 0 && c.problem.inequalities() > 0) {
+    const std::vector<double> tol = internal(c.problem.inequality_tolerances());
     added = nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), inequalities, &c, tol.data());
   }
   if (added < 0) {
@@ -109,24 +96,20 @@ nlopt_result solve(Context& c, std::vector<double>& u, nlopt_func f, double tole
 
 SolverEnd run_slsqp(ScaledProblem& problem, std::vector<double>& u, double tolerance) {
   Context c{problem};
-  if (!problem.last().feasible() && problem.equalities() + problem.inequalities() > 0) {
-    solve(c, u, squares, 1e-14, false);
-    if (problem.stopped()) return {false, "stopped"};
-    if (problem.best_feasible()) u = problem.best_feasible()->u;  // the first feasible point
-  }
   const auto converged = [](nlopt_result code) {
     return code == NLOPT_SUCCESS || code == NLOPT_FTOL_REACHED || code == NLOPT_XTOL_REACHED;
   };
-  nlopt_result code = solve(c, u, objective, tolerance, true);
+  nlopt_result code = solve(c, u, tolerance);
   // ROUNDOFF_LIMITED is NLopt's word both for the finite differences' noise ending the progress
-  // at an optimum and for a singular least-squares subproblem anywhere. Restarted once from where
-  // it stopped (a fresh quasi-Newton matrix), an optimum stays put: converged if the restart
-  // converges or moves the objective by no more than `tolerance`.
-  const auto objective_at = [&](double& value) { return problem.guarded([&] { value = problem.at(u, false).objective; }); };
-  double before = 0.0, after = 0.0;
-  if (code == NLOPT_ROUNDOFF_LIMITED && objective_at(before)) {
-    code = solve(c, u, objective, tolerance, true);
-    if (code == NLOPT_ROUNDOFF_LIMITED && objective_at(after) && std::fabs(after - before) <= tolerance * std::fabs(before)) {
+  // at an optimum and for a singular least-squares subproblem anywhere. Restarted once from the
+  // last iterate (a fresh quasi-Newton matrix), an optimum stays put: converged if the restart
+  // converges or ends at an iterate whose objective moved by no more than `tolerance`.
+  if (code == NLOPT_ROUNDOFF_LIMITED && problem.last_iterate() && !problem.stopped()) {
+    const double before = problem.last_iterate()->objective;
+    u = problem.last_iterate()->u;
+    code = solve(c, u, tolerance);
+    if (code == NLOPT_ROUNDOFF_LIMITED && !problem.stopped() &&
+        std::fabs(problem.last_iterate()->objective - before) <= tolerance * std::fabs(before)) {
       return {true, "ROUNDOFF_LIMITED twice at the same objective"};
     }
   }

@@ -58,6 +58,9 @@ struct SolveObservers {
   std::function<void(const CapabilityTrial&)> on_capability_trial;
   // With an optimize block: after each of the solver's iterations (solve/optimize.h).
   std::function<void(const OptimizationProgress&)> on_optimization_progress;
+  // With an optimize block: threads that fly a gradient's finite differences (solve --jobs); the
+  // result is the same bit for bit for every number.
+  unsigned gradient_jobs = 1;
 };
 
 Summary solve_mission(const MissionSettings& mission, const SolveObservers& observers = {});

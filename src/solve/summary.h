@@ -2,6 +2,7 @@
 // the one-line message and every output file derive from this; nothing else is returned.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -107,6 +108,8 @@ struct OptimizationVariable {
   std::string path;  // as written
   double value = 0.0, min = 0.0, max = 0.0;  // SI
   bool at_bound = false;  // within 1e-9 of the range [min, max] of min or max
+  // At a bound, at the point reported: d(objective)/d(that bound), SI objective per SI unit.
+  std::optional<double> multiplier;
 };
 
 struct OptimizationConstraint {
@@ -115,17 +118,22 @@ struct OptimizationConstraint {
   double value = 0.0;      // the goal quantity (or the flight's maximum), SI
   double violation = 0.0;  // how far outside the constraint, SI; 0 when it holds exactly
   double tolerance = 0.0;  // the violation it may have, SI
+  // d(objective)/d(the target or the active bound) at the point reported, SI objective per SI
+  // unit; 0 where inactive (solve/optimality.h). NaN where not computed (no point with derivatives).
+  double multiplier = 0.0;
   bool met() const { return violation <= tolerance; }
 };
 
 struct OptimizationResult {
-  std::string status;          // "optimal", "infeasible", "max_evaluations", "interrupted", "failed"
+  std::string status;          // "optimal", "not_optimal", "infeasible", "max_evaluations", "failed"
   std::string objective;       // "final_mass", "final_time", "payload", or the goal's key
   bool maximize = true;
   double objective_value = 0.0;  // SI
   int iterations = 0;            // the solver's major iterations
   int evaluations = 0;           // flights flown, the finite differences' included
   double seconds_per_flight = 0.0;  // not written into data files (not deterministic)
+  // The first-order optimality of the point reported (solve/optimality.h); NaN without one.
+  double kkt_residual = std::numeric_limits<double>::quiet_NaN();
   std::vector<OptimizationVariable> variables;
   std::vector<OptimizationConstraint> constraints;
 };

@@ -82,7 +82,7 @@ case $row in
   infeasible)
     expect solve missions/vehicle/table6-optimal-payload.yaml --set 'optimize.constraints.1.altitude=2000 km' ;;
   not_optimal)
-    expect solve missions/vehicle/table6-optimal-payload.yaml --set optimize.max_evaluations=120 ;;
+    expect solve missions/vehicle/table6-optimal-payload.yaml --set optimize.max_evaluations=60 ;;
   goal_missed)
     # A goal tolerance below the rounding of psi: the steps reach zero with the goal still missed.
     expect solve "$P1" --set 'targets.1.goal_tolerance=1e-18 rad' ;;

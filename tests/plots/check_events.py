@@ -3,10 +3,12 @@
 
 For each `ascent solve` output folder, the maxima plot_trajectory.py marks (its sensed
 acceleration |T + L + D| / M / g0 computed from the trajectory.csv columns, and the
-dynamic_pressure_pa column) must equal the summary's `events.max_acceleration` and
-`events.max_dynamic_pressure`, both defined on the same trajectory rows by the contract
-(spec "Launch site, injection and orbit": |thrust + lift + drag| / M over g0 = 9.80665 m/s^2).
-The CSV prints shortest round-trip doubles, so the values agree to rounding: 1e-9 relative.
+dynamic_pressure_pa column) are the largest rows; the summary's `events.max_acceleration` and
+`events.max_dynamic_pressure` are the same quantities (spec "Launch site, injection and orbit":
+|thrust + lift + drag| / M over g0 = 9.80665 m/s^2) located within the integrator's steps (spec
+"Optimal ascent": not sampled at them). So the summary's value is at least the plotted one (to
+rounding, 1e-9 relative: the CSV prints shortest round-trip doubles) and above it by no more than
+the sampling error of a row spacing, well under 1 % on every shipped mission.
 A summary without `events` is reported and skipped. Exits 1 on any mismatch.
 """
 
@@ -38,7 +40,8 @@ def main():
             expected = events.get(event, {}).get(key)
             got = max(x for x in series if math.isfinite(x))
             if not isinstance(expected, (int, float)) or \
-                    abs(got - expected) > 1e-9 * max(abs(expected), 1e-300):
+                    got - expected > 1e-9 * max(abs(expected), 1e-300) or \
+                    expected - got > 1e-2 * max(abs(expected), 1e-300):
                 failed += 1
                 print(f"FAIL {run_dir}: plotted {event} {got!r}, summary says {expected!r}")
             else:

@@ -4,6 +4,8 @@
 // and 1/1024 g come back exactly).
 #pragma once
 
+#include <cmath>
+
 #include "settings/mission_settings.h"
 #include "solve/summary.h"
 
@@ -79,6 +81,12 @@ inline OptimizationResult optimal_result() {
                         {"coast1", "perigee_altitude", 185000.0, 0.0, 1.0},
                         {"", "max_dynamic_pressure", 59000.0, 0.0, 0.06},
                         {"", "max_acceleration", 4.0 * kG0, 0.0, kG0 / 1024.0}};
+  // The multipliers: 0.5 kg per km of semi-major axis (-0.0005 kg/m), 2 kg per km of perigee
+  // floor; the two limits are inactive; the duration at its max is worth 1.5 kg/s.
+  result.kkt_residual = 2.5e-6;
+  result.variables[0].multiplier = 1.5;
+  result.constraints[0].multiplier = -0.0005;
+  result.constraints[1].multiplier = -0.002;
   return result;
 }
 
@@ -102,6 +110,10 @@ inline Summary infeasible_summary() {
   result.status = "infeasible";
   result.constraints[1].value = 178000.0;
   result.constraints[1].violation = 2000.0;
+  // No converged point: no multipliers.
+  result.kkt_residual = std::nan("");
+  result.variables[0].multiplier.reset();
+  for (OptimizationConstraint& c : result.constraints) c.multiplier = std::nan("");
   summary.optimization = result;
   return summary;
 }

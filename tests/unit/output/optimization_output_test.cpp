@@ -44,6 +44,7 @@ TEST(OptimizationJson, HasTheContractsKeysInSIWithTheirUnits) {
     },
     "iterations": 12,
     "evaluations": 340,
+    "kkt_residual": 2.5e-06,
     "variables": [
       {
         "path": "burn1.duration",
@@ -51,6 +52,7 @@ TEST(OptimizationJson, HasTheContractsKeysInSIWithTheirUnits) {
         "min": 100,
         "max": 130,
         "at_bound": true,
+        "multiplier": 1.5,
         "unit": "s"
       },
       {
@@ -59,6 +61,7 @@ TEST(OptimizationJson, HasTheContractsKeysInSIWithTheirUnits) {
         "min": -0.01,
         "max": 0,
         "at_bound": false,
+        "multiplier": null,
         "unit": "rad/s"
       }
     ],
@@ -70,6 +73,7 @@ TEST(OptimizationJson, HasTheContractsKeysInSIWithTheirUnits) {
         "violation": 250,
         "tolerance": 1000,
         "met": true,
+        "multiplier": -0.0005,
         "unit": "m"
       },
       {
@@ -79,6 +83,7 @@ TEST(OptimizationJson, HasTheContractsKeysInSIWithTheirUnits) {
         "violation": 0,
         "tolerance": 1,
         "met": true,
+        "multiplier": -0.002,
         "unit": "m"
       },
       {
@@ -88,6 +93,7 @@ TEST(OptimizationJson, HasTheContractsKeysInSIWithTheirUnits) {
         "violation": 0,
         "tolerance": 0.06,
         "met": true,
+        "multiplier": 0,
         "unit": "Pa"
       },
       {
@@ -97,6 +103,7 @@ TEST(OptimizationJson, HasTheContractsKeysInSIWithTheirUnits) {
         "violation": 0,
         "tolerance": 0.009576806640625,
         "met": true,
+        "multiplier": 0,
         "unit": "m/s^2"
       }
     ]
@@ -161,18 +168,21 @@ std::string section_of(const std::string& report) {
 
 TEST(OptimizationText, SectionReadsLikeTheTargets) {
   // Variables in SI as a target's values; constraints in the burnout table's units (km), an
-  // acceleration in g as `events` has it; at bound names the bound.
+  // acceleration in g as `events` has it; at bound names the bound. The multipliers per the
+  // report's unit: -0.0005 kg/m is -0.5 kg/km, -0.002 kg/m is -2 kg/km, per kPa and per g for the
+  // limits (inactive: 0); the duration at its max, 1.5 kg/s.
   const std::string expected =
       "optimisation: maximize final_mass: optimal, 12 iterations, 340 flights\n"
+      "  kkt_residual = 2.5e-06\n"
       "  final_mass = 7480.25 kg\n"
-      "  variable                      value          min      max  at bound\n"
-      "  burn1.duration                130 s        100 s    130 s  max\n"
+      "  variable                      value          min      max  at bound  multiplier\n"
+      "  burn1.duration                130 s        100 s    130 s  max         1.5 kg/s\n"
       "  burn1.tilt.amplitude  -0.0075 rad/s  -0.01 rad/s  0 rad/s  no\n"
-      "  constraint                                 value  violation       tolerance  met\n"
-      "  semi_major_axis = 6700 km at coast1   6700.25 km    0.25 km            1 km  yes\n"
-      "  perigee_altitude >= 180 km at coast1      185 km       0 km        0.001 km  yes\n"
-      "  max_dynamic_pressure <= 60000 Pa        59000 Pa       0 Pa         0.06 Pa  yes\n"
-      "  max_acceleration <= 8 g                      4 g        0 g  0.0009765625 g  yes\n"
+      "  constraint                                 value  violation       tolerance  met  multiplier\n"
+      "  semi_major_axis = 6700 km at coast1   6700.25 km    0.25 km            1 km  yes  -0.5 kg/km\n"
+      "  perigee_altitude >= 180 km at coast1      185 km       0 km        0.001 km  yes    -2 kg/km\n"
+      "  max_dynamic_pressure <= 60000 Pa        59000 Pa       0 Pa         0.06 Pa  yes    0 kg/kPa\n"
+      "  max_acceleration <= 8 g                      4 g        0 g  0.0009765625 g  yes      0 kg/g\n"
       "\n";
   const std::string report = text_report(optimal_summary(), optimise_mission());
   EXPECT_EQ(report.substr(0, report.find('\n')), "unit-optimise: ok");
@@ -189,7 +199,7 @@ TEST(OptimizationText, AnInfeasibleResultIsTheLeastInfeasiblePoint) {
                          "  final_mass = 7480.25 kg; the least infeasible point found\n"),
             std::string::npos)
       << section;
-  EXPECT_NE(section.find("  perigee_altitude >= 180 km at coast1      178 km       2 km        0.001 km  no\n"),
+  EXPECT_NE(section.find("  perigee_altitude >= 180 km at coast1      178 km       2 km        0.001 km  no            -\n"),
             std::string::npos)
       << section;
 }

@@ -292,16 +292,27 @@ TEST(Optimize, ANanGoalMeetsNoConstraint) {
   speed.tolerance = 1e-3;
   m.optimize->constraints = {apogee, speed};
   m.optimize->vary[0].start = m.optimize->vary[0].min;  // the lightest payload
+  m.optimize->vary[1].start = -0.01;                    // burn1 steered hard over (rad/s)
+  m.optimize->vary[2].start = 0.0;                      // burn2 not at all: 11.56 km/s at 127 km,
+                                                        // above escape (11.07 km/s there)
   m.optimize->vary[3].start = m.optimize->vary[3].min;  // the shortest coast
   m.optimize->max_evaluations = 2000;
+  // The start itself is an escape (the premise: its apogee is NaN), and the problem scores it
+  // violated, with finite values for the solver (issue 25: the loop over the reported point's
+  // constraints checked nothing when none of its values was NaN).
+  {
+    const SolveObservers observers;
+    ScaledProblem problem(m, observers);
+    problem.start();
+    ASSERT_TRUE(problem.last().measure.flew());
+    ASSERT_TRUE(std::isnan(problem.last().measure.constraint_values[0]));
+    EXPECT_FALSE(problem.last().feasible());
+    EXPECT_GT(problem.last().inequal[0], 0.0);
+    EXPECT_TRUE(std::isfinite(problem.last().inequal[0]));
+  }
   const Summary s = solve_mission(m);
   ASSERT_TRUE(s.optimization);
   EXPECT_EQ(s.termination, Termination::infeasible) << s.reason;
-  for (const OptimizationConstraint& k : s.optimization->constraints) {
-    if (std::isnan(k.value)) {
-      EXPECT_FALSE(k.met()) << k.goal;
-    }
-  }
 }
 
 TEST(Optimize, ABoundedCircularAngleIsMeasuredTheShortWayRound) {
