@@ -11,6 +11,7 @@
 #include <string>
 
 #include "loader/load_mission.h"
+#include "solve/optimization_point.h"
 #include "solve/solve_mission.h"
 
 namespace ascent {
@@ -56,6 +57,39 @@ TEST(LocatedPeaks, DeltaIiiMaxQLiesBetweenItsStepsAsTheDenseTrajectoryShows) {
   expect_located("benchmarks/delta-iii.yaml");
 }
 
+
+TEST(Regression, AMaxQBoundHeldAtTheStepsWasBrokenBetweenThem) {
+  // Delta III optimised with max q <= 50 kPa (tolerance 1 Pa): sampled at the steps, the bound
+  // read 49 999.93 Pa while the optimum re-flown with 0.01 s output peaked at 50 021.8 Pa, 437
+  // tolerances over. Located within steps, the re-flown peak holds to the tolerance.
+  MissionSettings m = load_mission_file(std::string(ASCENT_SOURCE_DIR) + "/missions/benchmarks/delta-iii.yaml");
+  m.expect.reset();
+  OptimizeConstraint q;
+  q.form = OptimizeConstraint::Form::limit;
+  q.limit = FlightLimit::max_dynamic_pressure;
+  q.value = 50000.0;
+  q.tolerance = 1.0;
+  m.optimize->constraints.push_back(q);
+  SolveObservers parallel;
+  parallel.gradient_jobs = 2;
+  const Summary s = solve_mission(m, parallel);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  ASSERT_EQ(s.optimization->status, "optimal");
+  EXPECT_LE(s.optimization->constraints.back().value, 50000.0 + 1.0);
+  EXPECT_GT(s.optimization->constraints.back().multiplier, 0.0);  // a looser bound would carry more mass
+
+  std::optional<MissionSettings> at = mission_at_result(m, *s.optimization);
+  ASSERT_TRUE(at);
+  at->optimize.reset();
+  at->integrator.output_step_s = 0.01;
+  double largest = 0.0;
+  SolveObservers rows;
+  rows.on_trajectory = [&largest](const TrajectoryRow& row) { largest = std::max(largest, row.dynamic_pressure_pa); };
+  const Summary reflown = solve_mission(*at, rows);
+  ASSERT_TRUE(reflown.ok()) << reflown.reason;
+  EXPECT_GT(largest, 49990.0);  // the bound is active: the peak sits on it
+  EXPECT_LE(largest, 50000.0 + 1.0);
+}
 
 }  // namespace
 }  // namespace ascent
