@@ -5,6 +5,7 @@
 // problem holds one, and the caller rethrows it).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,14 @@ struct SolverEnd {
   bool converged = false;  // the solver's own test of optimality was met
   std::string words;       // the solver's status, as its documentation names it
 };
+
+// Whether SLSQP's second ROUNDOFF_LIMITED (after a restart from the last iterate, with a fresh
+// quasi-Newton matrix) is an optimum: the restart moved the objective by at most `tolerance`
+// relative to it. ROUNDOFF_LIMITED is NLopt's word both for the finite differences' noise ending
+// the progress at an optimum and for a singular subproblem anywhere; only the first stays put.
+inline bool roundoff_at_optimum(double objective_before, double objective_after, double tolerance) {
+  return std::fabs(objective_after - objective_before) <= tolerance * std::fabs(objective_before);
+}
 
 // SLSQP from `u`, which the feasibility phase (solve/feasibility_phase.h) has made feasible where
 // it could. `tolerance` is relative on the objective.

@@ -109,7 +109,7 @@ SolverEnd run_slsqp(ScaledProblem& problem, std::vector<double>& u, double toler
     u = problem.last_iterate()->u;
     code = solve(c, u, tolerance);
     if (code == NLOPT_ROUNDOFF_LIMITED && !problem.stopped() &&
-        std::fabs(problem.last_iterate()->objective - before) <= tolerance * std::fabs(before)) {
+        roundoff_at_optimum(before, problem.last_iterate()->objective, tolerance)) {
       return {true, "ROUNDOFF_LIMITED twice at the same objective"};
     }
   }

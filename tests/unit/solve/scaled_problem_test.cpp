@@ -142,6 +142,15 @@ void expect_converged_inside(OptimizeMethod method) {
   EXPECT_NEAR(problem.last_iterate()->measure.objective, 5770.105, 0.5);
 }
 
+TEST(SlsqpSolver, ASecondRoundoffLimitedIsAnOptimumOnlyWhereTheRestartKeptTheObjective) {
+  // eba3a2d: ROUNDOFF_LIMITED was taken as convergence wherever it came. Now only after a restart
+  // from the last iterate that moves the scaled objective by at most the relative tolerance.
+  EXPECT_TRUE(roundoff_at_optimum(-1.0, -1.0, 1e-9));
+  EXPECT_TRUE(roundoff_at_optimum(-1.0, -1.0 - 0.9e-9, 1e-9));
+  EXPECT_FALSE(roundoff_at_optimum(-1.0, -1.0 - 1.1e-9, 1e-9));  // still improving: not an optimum
+  EXPECT_FALSE(roundoff_at_optimum(-1.0, -0.99, 1e-9));          // or worse
+}
+
 TEST(SlsqpSolver, FromTheFeasibleStartItConvergesInsideTheTolerances) { expect_converged_inside(OptimizeMethod::slsqp); }
 
 TEST(IpoptSolver, FromTheFeasibleStartItConvergesInsideTheScaledTolerances) {
