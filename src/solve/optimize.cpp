@@ -34,7 +34,7 @@ OptimizationResult result_at(const MissionSettings& mission, const ScaledProblem
   for (std::size_t j = 0; j < x.size(); ++j) {
     const OptimizeVariable& v = settings.vary[j];
     const double slack = 1e-9 * (v.max - v.min);
-    r.variables.push_back({v.path, x[j], v.min, v.max, x[j] - v.min <= slack || v.max - x[j] <= slack});
+    r.variables.push_back({v.path, x[j], v.min, v.max, x[j] - v.min <= slack || v.max - x[j] <= slack, std::nullopt});
     if (optimality && r.variables.back().at_bound) r.variables.back().multiplier = optimality->variable_multipliers[j];
   }
   if (optimality) r.kkt_residual = optimality->kkt_residual;
