@@ -171,7 +171,7 @@ double vehicle_thrust_ratio(const VehicleStageSettings& stage) {
 
 double vehicle_vacuum_isp_s(const VehicleStageSettings& stage) {
   if (stage.specific_impulse_s) return *stage.specific_impulse_s;
-  return stage.vacuum_thrust_n / (kIspReferenceGravity_m_s2 * stage.mass_flow_kg_s.value_or(0.0));
+  return stage.vacuum_thrust_n / (kStandardGravity_m_s2 * stage.mass_flow_kg_s.value_or(0.0));
 }
 
 double vehicle_ignition_mass_kg(const VehicleSettings& vehicle, std::size_t k) {
