@@ -61,7 +61,7 @@ std::string multiplier_text(double multiplier_si, const char* objective_si_unit,
   // One report unit of the constraint in SI (1 km = 1000 m), so the cost is per the unit a
   // reader thinks in: kg per km of perigee, per kPa of max q.
   ReportValue one = in_report_units(constraint_si_unit, 1.0);
-  if (std::string_view(constraint_si_unit) == "m/s^2") one = {1.0 / kStandardGravity, "g"};
+  if (std::string_view(constraint_si_unit) == "m/s^2") one = {1.0 / kStandardGravity_m_s2, "g"};
   if (std::string_view(constraint_si_unit) == "Pa") one = {1e-3, "kPa"};  // max q is read in kPa
   const double per = multiplier_si / one.value;
   const std::string unit = *one.unit ? fmt::format("{}/{}", objective_si_unit, one.unit) : objective_si_unit;
