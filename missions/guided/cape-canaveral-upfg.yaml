@@ -4,7 +4,8 @@ description: >-
   The report's vehicle (Table 6, the stages of missions/rotating-earth/fig7-perigee-185km.yaml)
   from Cape Canaveral due east, its first burn flown open-loop with the Fig. 7 tilt solved there,
   its second burn guided by UPFG into a 185.2 x 400 km orbit at 28.6 deg: the time to go reaching
-  zero cuts the burn off, the rest of its propellant kept, then the last coast flies as written.
+  zero cuts the burn off (at 276.8 s, 4195 kg of propellant left of what 160 s would burn), then
+  the last coast flies as written.
 
 flight:
   model: rotating_earth
@@ -33,7 +34,7 @@ stages:
     diameter: 3 m
     intervals: 10
   - id: burn2
-    duration: 150 s
+    duration: 160 s
     initial_mass: 120000 lb
     mass_flow: 700 lb/s
     vacuum_thrust: 220000 lbf
@@ -41,7 +42,7 @@ stages:
     intervals: 10
   - id: coast2
     duration: 10 s
-    initial_mass: 10000 lb
+    initial_mass: 7000 lb
     diameter: 3 m
     intervals: 10
 
@@ -53,3 +54,14 @@ guidance:
     apogee_altitude: 400 km
     inclination: 28.6 deg
   cycle: 1 s
+
+# The issue's insertion requirement, on the orbit of the flown inertial state at the end of the
+# flight (the coast after cutoff stays on the cutoff's conic: no J2 here): within 0.1 km of the
+# target perigee and apogee and 0.001 deg of its inclination. This solve misses by 1e-8 km,
+# 1.2e-5 km and 6e-10 deg.
+expect:
+  injection:
+    perigee_altitude: {value: 185.2 km, tolerance: 0.1 km}
+    apogee_altitude: {value: 400 km, tolerance: 0.1 km}
+    inclination: {value: 28.6 deg, tolerance: 0.001 deg}
+    orbit: closed

@@ -64,7 +64,7 @@ int run_solve(const SolveOptions& options) {
   // Rows stream into the staging folder; a failed flight's rows are dropped with the file.
   std::ofstream csv(folder.staged_file("trajectory.csv"), std::ios::binary);
   if (!csv) throw OutputError(fmt::format("cannot write trajectory.csv in {}", folder.staging().string()));
-  TrajectoryCsvWriter trajectory(csv, stage_ids(mission), mission.flight.model);
+  TrajectoryCsvWriter trajectory(csv, stage_ids(mission), mission.flight.model, mission.guidance.has_value());
 
   SolveObservers observers;
   observers.on_trial = [&](const TrialEvent& trial) {

@@ -29,6 +29,8 @@ struct GuidanceOutcome {
   double propellant_remaining_kg = 0.0;
   double velocity_to_go_m_s = 0.0;  // at a burn-out
   std::string failure;             // guidance_failed's reason
+  double target_inclination_rad = 0.0;  // of the target plane (given, or the velocity's at start)
+  EciState cutoff_state;                // the flown state at cutoff
 };
 
 struct FlightOutcome {

@@ -85,9 +85,11 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
   bool cut_off = false;
   // Rows: an observer that takes the stage's model and the time to go (a guided flight's rows,
   // solve/final_flight.cpp) gets them; any other sees (stage, stage time, time, state).
+  double last_row_time_s = -1.0;  // the cutoff's row is written once, by the step or by the cutoff
   const auto emit = [&](std::size_t i, double st, double time_s, const X& at, const StageModel& m, double tgo) {
-    if constexpr (std::is_invocable_v<Observer&, std::size_t, double, double, const X&, const StageModel&, double>) {
-      observe(i, st, time_s, at, m, tgo);
+    last_row_time_s = time_s;
+    if constexpr (std::is_invocable_v<Observer&, std::size_t, double, double, const X&, const StageModel*, double>) {
+      observe(i, st, time_s, at, &m, tgo);
     } else {
       (void)m;
       (void)tgo;
@@ -225,9 +227,10 @@ FlightOutcome fly_with_events(const FlightPlan& plan, std::size_t first, std::si
           o.cutoff_stage = i;
           o.cutoff_time_s = t0 + t;
           o.cutoff_stage_time_s = t;
+          if (const EciState* at = eci(x)) o.cutoff_state = *at;
           // The propellant the stage had left to burn: the flown flow over the rest of its time.
           o.propellant_remaining_kg = stage.model.mass_flow_kg_s * ((exhausted ? burnout_s : stage.duration_s) - t);
-          emit(i, t, t0 + t, x, *model, 0.0);
+          if (last_row_time_s != t0 + t) emit(i, t, t0 + t, x, *model, 0.0);
           outcome.time_s = t0 + t;
           shift_s += t - stage.duration_s;
           break;

@@ -6,12 +6,13 @@
 //    sensed one, |specific force| of physics/rotating_earth.h at that instant, so a flown thrust
 //    that differs from the stated (thrust_scale, isp_scale) is measured, not known.
 //  * The burns ahead are the stages as stated (PlannedGuidance::stated); the one under way has
-//    its stated duration less the time it has burnt.
+//    its stated duration less the time it has burnt, and its exhaust speed as sensed (below).
 //  * The target: perigee radius r_p, speed sqrt(mu (2/r_p - 2/(r_p + r_a))) horizontal (vis-viva,
 //    inserted at perigee); the plane from the first cycle's state (guidance/upfg.h,
 //    target_plane_normal) or, without an inclination, unit(r x v) there.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstddef>
@@ -57,6 +58,7 @@ class GuidedStages {
         target.normal = unit(cross(x.position_m, x.velocity_m_s));
       }
       guidance_.emplace(mu, target);
+      outcome_.target_inclination_rad = std::acos(std::clamp(target.normal.z, -1.0, 1.0));
       outcome_.flown = true;
     }
     UpfgVehicle now;
@@ -72,6 +74,17 @@ class GuidedStages {
       if (k == i) b.burn_time_s -= t;
       now.burns.push_back(b);
     }
+    // The exhaust speed of the burn under way as sensed: a constant thrust and flow give
+    // 1/a_T(t) = (tau - t)/v_e, so two samples of the same burn give v_e = dt / d(1/a_T). What is
+    // flown (isp_scale) is then measured as the thrust is; the stated value until two samples.
+    if (sensed_stage_ == i && time_s > sensed_time_s_) {
+      const double ve = (time_s - sensed_time_s_) / (1.0 / sensed_acceleration_ - 1.0 / now.thrust_acceleration_m_s2);
+      const double stated = now.burns.front().exhaust_velocity_m_s;
+      if (ve > 0.5 * stated && ve < 2.0 * stated) now.burns.front().exhaust_velocity_m_s = ve;
+    }
+    sensed_stage_ = i;
+    sensed_time_s_ = time_s;
+    sensed_acceleration_ = now.thrust_acceleration_m_s2;
     if (!force && !guidance_->runs_cycle(time_s)) return true;
     if (!guidance_->update(now)) {
       outcome_.failure = guidance_->failure();
@@ -100,7 +113,10 @@ class GuidedStages {
 
   // Launch time of the cutoff: the last cycle's time plus its time to go.
   double cutoff_time_s() const { return guidance_->steering_time_to_go_end(); }
-  double time_to_go_s(double time_s) const { return guidance_ ? guidance_->time_to_go(time_s) : NAN; }
+  // Not below 0: the cutoff lands at the instant the countdown reaches 0, to rounding.
+  double time_to_go_s(double time_s) const {
+    return guidance_ ? std::max(0.0, guidance_->time_to_go(time_s)) : std::nan("");
+  }
 
   // Where stage i started, from launch, as flown (a guided flight's stages start where the one
   // before ended: set by the flight loop).
@@ -118,6 +134,9 @@ class GuidedStages {
   std::optional<UpfgGuidance> guidance_;
   GuidanceOutcome outcome_;
   std::vector<double> starts_;
+  std::size_t sensed_stage_ = static_cast<std::size_t>(-1);  // the last sample of a_T: its stage,
+  double sensed_time_s_ = 0.0;                                // time and value
+  double sensed_acceleration_ = 0.0;
 };
 
 }  // namespace ascent

@@ -3,6 +3,7 @@
 #include "analysis/angle_of_attack_watch.h"
 #include "loader/load_mission.h"
 #include "output/injection_output.h"
+#include "output/guidance_report.h"
 #include "output/optimization_report.h"
 #include "base/json_writer.h"
 #include "loader/si_units.h"
@@ -193,6 +194,11 @@ void write_summary_json(JsonWriter& out, const Summary& summary, const MissionSe
   if (summary.events) {
     out.key("events");
     write_events(out, *summary.events);
+  }
+  // A guided flight that cut off: its target, cutoff and insertion error.
+  if (summary.guidance) {
+    out.key("guidance");
+    write_guidance_json(out, *summary.guidance);
   }
   // With a launch_site: the first azimuth's (injection-table.csv has every one).
   if (!summary.injections.empty() && mission.launch_site) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "output/failure_message.h"
+#include "output/guidance_report.h"
 #include "output/injection_output.h"
 #include "output/optimization_report.h"
 #include "loader/si_units.h"
@@ -143,6 +144,7 @@ std::string text_report(const Summary& summary, const MissionSettings& mission) 
     out += "burnout, at the end of each stage of motion\n";
     append_burnout_table(out, summary);
   }
+  if (summary.guidance) out += '\n' + guidance_text(*summary.guidance);
   if (!summary.injections.empty()) out += '\n' + injection_text(summary, mission);
   return out;
 }

@@ -59,46 +59,64 @@ constexpr Column kColumns3d[] = {
     {"rotation_loss_km_s", [](const TrajectoryRow& r) { return r.rotation_loss_m_s / 1000.0; }},
 };
 
+// After those, in a guided mission only: the time to go (empty outside guided burns) and the
+// unit thrust axis in ECI, so a reader can re-fly the steering.
+constexpr Column kColumnsGuided[] = {
+    {"time_to_go_s", [](const TrajectoryRow& r) { return r.time_to_go_s; }},
+    {"body_x_eci", [](const TrajectoryRow& r) { return r.body_axis.x; }},
+    {"body_y_eci", [](const TrajectoryRow& r) { return r.body_axis.y; }},
+    {"body_z_eci", [](const TrajectoryRow& r) { return r.body_axis.z; }},
+};
+
 bool three_d(FlightModel model) { return model == FlightModel::rotating_earth; }
 
-std::string make_header(FlightModel model) {
+std::string make_header(FlightModel model, bool guided) {
   std::string out = "stage";
   for (const Column& c : kColumns) out += "," + std::string(c.name);
   if (three_d(model)) {
     for (const Column& c : kColumns3d) out += "," + std::string(c.name);
+  }
+  if (guided) {
+    for (const Column& c : kColumnsGuided) out += "," + std::string(c.name);
   }
   return out;
 }
 
 }  // namespace
 
-std::string_view trajectory_csv_header(FlightModel model) {
-  static const std::string planar = make_header(FlightModel::planar);
-  static const std::string rotating_earth = make_header(FlightModel::rotating_earth);
+std::string_view trajectory_csv_header(FlightModel model, bool guided) {
+  static const std::string planar = make_header(FlightModel::planar, false);
+  static const std::string rotating_earth = make_header(FlightModel::rotating_earth, false);
+  static const std::string rotating_earth_guided = make_header(FlightModel::rotating_earth, true);
+  if (guided && three_d(model)) return rotating_earth_guided;
   return three_d(model) ? rotating_earth : planar;
 }
 
-std::string format_trajectory_row(const TrajectoryRow& row, std::string_view stage_id, FlightModel model) {
+std::string format_trajectory_row(const TrajectoryRow& row, std::string_view stage_id, FlightModel model, bool guided) {
   fmt::memory_buffer line;
   // Stage ids match [a-z][a-z0-9_]*, so the column never needs CSV quoting.
   line.append(stage_id);
   for (const Column& c : kColumns) append_csv_number(line, c.value(row));
   if (three_d(model)) {
     for (const Column& c : kColumns3d) append_csv_number(line, c.value(row));
+    if (guided) {
+      for (const Column& c : kColumnsGuided) append_csv_number(line, c.value(row));
+    }
   }
   return fmt::to_string(line);
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, std::vector<std::string> stage_ids, FlightModel model)
-    : out_(out), stage_ids_(std::move(stage_ids)), model_(model) {
-  out_ << trajectory_csv_header(model_) << '\n';
+TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, std::vector<std::string> stage_ids, FlightModel model,
+                                         bool guided)
+    : out_(out), stage_ids_(std::move(stage_ids)), model_(model), guided_(guided) {
+  out_ << trajectory_csv_header(model_, guided_) << '\n';
 }
 
 void TrajectoryCsvWriter::write(const TrajectoryRow& row) {
   if (row.stage_index >= stage_ids_.size()) {
     throw std::logic_error(fmt::format("trajectory row for stage {} of {}", row.stage_index, stage_ids_.size()));
   }
-  out_ << format_trajectory_row(row, stage_ids_[row.stage_index], model_) << '\n';
+  out_ << format_trajectory_row(row, stage_ids_[row.stage_index], model_, guided_) << '\n';
 }
 
 }  // namespace ascent

@@ -14,6 +14,7 @@
 #include "solve/flight_failure.h"
 #include "solve/flight_loads.h"
 #include "solve/goal_point.h"
+#include "solve/guidance_summary.h"
 
 namespace ascent {
 namespace {
@@ -33,7 +34,7 @@ TrajectoryRow row_of(std::size_t i, const StateRecord& point, const LossIntegral
 }
 
 TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
-                             const BudgetedState& x) {
+                             const BudgetedState& x, const StageModel* /*flown: guidance is 3-D only*/ = nullptr) {
   const ForceSample f = evaluate_forces(plan.stages[i].model, plan.environment, stage_time_s, x.state);
   TrajectoryRow row = row_of(i, point, x.losses);
   row.alpha_rad = f.alpha_rad;
@@ -49,8 +50,9 @@ TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage
 // The same row of a 3-D flight: the forces of physics/rotating_earth.h, the sensed acceleration
 // their specific force, and the instantaneous impact point.
 TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage_time_s, const StateRecord& point,
-                             const BudgetedEciState& x) {
-  const StageModel& stage = plan.stages[i].model;
+                             const BudgetedEciState& x, const StageModel* flown = nullptr) {
+  // A guided stage's model as flown (its steering), which the flight loop hands its rows.
+  const StageModel& stage = flown != nullptr ? *flown : plan.stages[i].model;
   const EciForceSample f = eci_forces(stage, plan.environment, plan.frame, stage_time_s, x.state,
                                       rises_vertically(stage, stage_time_s, x.state));
   TrajectoryRow row = row_of(i, point, x.losses);
@@ -66,6 +68,7 @@ TrajectoryRow trajectory_row(const FlightPlan& plan, std::size_t i, double stage
                    plan.environment.rotation_rate_rad_s, point.time_s, point.position_m, point.velocity_m_s);
   row.impact_latitude_rad = impact.latitude_rad;
   row.impact_longitude_rad = impact.longitude_rad;
+  row.body_axis = f.body_axis;
   return row;
 }
 
@@ -106,7 +109,9 @@ LossBudget loss_budget(const std::vector<StageSettings>& stages, const LossInteg
 // recorded; or the last trial's, when that was this very flight (solve/trial_flights.h).
 void fly_final_states(const MissionSettings& mission, const std::vector<StageSettings>& stages, TrialFlights& flights,
                       Summary& summary) {
-  if (const std::vector<StateRecord>* flown = flights.stage_ends_from_launch(stages)) {
+  // A guided flight's summary needs its cutoff, which only flying it again gives.
+  const std::vector<StateRecord>* flown = mission.guidance ? nullptr : flights.stage_ends_from_launch(stages);
+  if (flown != nullptr) {
     for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, (*flown)[i], std::nullopt});
     summary.final = flown->back();
     return;
@@ -123,6 +128,7 @@ void fly_final_states(const MissionSettings& mission, const std::vector<StageSet
   }
   for (std::size_t i = 0; i < stages.size(); ++i) summary.stages.push_back({stages[i].id, stage_ends[i], std::nullopt});
   summary.final = stage_ends.back();
+  summary.guidance = guidance_summary(mission, outcome);
 }
 
 // The 3-D model's orbit at every stage end, from its flown inertial state.
@@ -149,10 +155,12 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   AngleOfAttackWatch fit_range;
   // The warning is about the report's fits (Eq. (7)-(8)); a constant or tabulated model has none.
   const bool fitted_aerodynamics = mission.environment.aerodynamics == AerodynamicsModel::rally6;
-  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
+  auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x,
+                     const StageModel* flown = nullptr, double time_to_go_s = std::nan("")) {
     const StateRecord point = state_record(plan, i, stage_time_s, time_s, x.state);
     stage_ends[i] = point;
-    const TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x);
+    TrajectoryRow row = trajectory_row(plan, i, stage_time_s, point, x, flown);
+    row.time_to_go_s = time_to_go_s;
     track_events(events, row, mission.stages[i].id);
     fit_range.observe(mission.stages[i].id, time_s, row.alpha_rad, row.dynamic_pressure_pa,
                       fitted_aerodynamics && (row.drag_n != 0.0 || row.lift_n != 0.0));
@@ -170,6 +178,7 @@ void fly_final_flight(const MissionSettings& mission, const std::vector<StageSet
   summary.budget = loss_budget(stages, losses);
   if (mission.flight.model == FlightModel::rotating_earth) summary.budget->rotation_m_s = losses.rotation_m_s;
   summary.events = events;
+  summary.guidance = guidance_summary(mission, outcome);
   summary.injections = launch_site_injections(mission, summary);
   add_stage_orbits(mission, summary);
 }

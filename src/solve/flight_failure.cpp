@@ -20,6 +20,7 @@ const char* failure_words(Termination termination) {
 
 // "ground impact (altitude -1.97 km, speed 1.84 km/s)": what stopped a flight, and the state there.
 std::string what_happened(const FlightOutcome& outcome) {
+  if (outcome.termination == Termination::guidance_failed) return "guidance failed: " + outcome.guidance.failure;
   return fmt::format("{} (altitude {:.6g} km, speed {:.6g} km/s)", failure_words(outcome.termination),
                      outcome.state.altitude_m / 1000.0, outcome.state.speed_m_s / 1000.0);
 }
@@ -37,6 +38,12 @@ void fail_flight(Summary& summary, const MissionSettings& mission, const FlightO
   summary.failed_stage = mission.stages[outcome.stage_index].id;
   summary.failed_time_s = outcome.time_s;
   summary.reason = what_happened(outcome) + context;
+  if (outcome.termination == Termination::guidance_propellant) {
+    // "burn2 burned out with 143.2 m/s still to go"
+    summary.reason = fmt::format("{} burned out with {:.1f} m/s still to go", mission.stages[outcome.stage_index].id,
+                                 outcome.guidance.velocity_to_go_m_s) +
+                     context;
+  }
 }
 
 }  // namespace ascent

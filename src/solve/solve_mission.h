@@ -35,6 +35,10 @@ struct TrajectoryRow {
   double impact_longitude_rad = std::numeric_limits<double>::quiet_NaN();
   double rotation_loss_m_s = 0.0;  // 3-D: integral of v_rel/|v_rel| . (omega x (omega x r))
   double acceleration_g = 0.0;     // sensed: |thrust + lift + drag| / M over g0 = 9.80665 m/s^2
+  // A guided mission's (contract, "Closed-loop guidance"): the time to go (NaN outside guided
+  // burns) and the unit thrust axis in ECI.
+  double time_to_go_s = std::numeric_limits<double>::quiet_NaN();
+  Vec3 body_axis;
 };
 
 // A target's trial: `value` flown, giving `residual`. `index` counts trials from 1.

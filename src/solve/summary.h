@@ -138,6 +138,23 @@ struct OptimizationProgress {
   double max_violation = 0.0;    // the largest violation over its tolerance (<= 1: every constraint met)
 };
 
+// Closed-loop guidance's result (contract, "Closed-loop guidance"): the target, where it cut off
+// and how far the flown orbit at cutoff (two-body elements of the flown state) lies from it.
+struct GuidanceSummary {
+  std::string law;
+  std::string from;
+  double target_perigee_altitude_m = 0.0;
+  double target_apogee_altitude_m = 0.0;
+  double target_inclination_rad = 0.0;
+  std::string cutoff_stage;
+  double cutoff_time_s = 0.0;
+  int cycles = 0;
+  double propellant_remaining_kg = 0.0;
+  double perigee_error_m = 0.0;
+  double apogee_error_m = 0.0;
+  double inclination_error_rad = 0.0;
+};
+
 struct Summary {
   std::string mission;
   FlightModel flight_model = FlightModel::planar;  // rotating_earth: the 3-D keys are in every state
@@ -156,6 +173,7 @@ struct Summary {
   std::vector<Injection> injections;
   std::optional<CapabilityResult> capability;  // with a capability block
   std::optional<OptimizationResult> optimization;  // with an optimize block
+  std::optional<GuidanceSummary> guidance;  // a guided flight that cut off
 
   bool ok() const { return termination == Termination::ok; }
 };

@@ -24,6 +24,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
   plan_.case_values(case_number, values_);
   mission_ = base_;  // assignment into the scratch copy reuses its storage
   outcome_.ok = false;
+  outcome_.guidance.reset();
   outcome_.reason.clear();
   outcome_.target_values.clear();
 
@@ -52,6 +53,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
     }
     result_values(summary, mission_, outcome_.target_values);
     outcome_.final = *summary.final;
+    outcome_.guidance = summary.guidance;
     outcome_.ok = true;
   } catch (const CaseAbandoned&) {
     throw;
@@ -64,6 +66,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
 
 void CaseRunner::append_row(std::uint64_t case_number, std::string& row) {
   solve(case_number);
+  outcome_.guided = base_.guidance.has_value();
   append_sweep_row(row, case_number, values_, result_value_columns(base_), outcome_);
 }
 

@@ -64,7 +64,11 @@ std::string sweep_csv_header(const MissionSettings& mission, const SweepPlan& pl
     }
   }
   header += ",final_time_s,final_speed_km_s,final_flight_path_angle_rad,final_altitude_km,final_range_km";
-  header += ",final_mass_kg\n";  // the extras
+  header += ",final_mass_kg";  // the extras
+  if (mission.guidance) {
+    header += ",cutoff_time_s,propellant_remaining_kg,perigee_error_km,apogee_error_km,inclination_error_deg";
+  }
+  header += '\n';
   return header;
 }
 
@@ -80,6 +84,18 @@ void append_sweep_row(std::string& out, std::uint64_t case_number, const std::ve
   } else {
     // Every value column empty: the targets', the five final ones and the extra.
     out.append(target_count + 6, ',');
+  }
+  if (outcome.guided) {
+    if (outcome.ok && outcome.guidance) {
+      const GuidanceSummary& g = *outcome.guidance;
+      append_csv_number(out, g.cutoff_time_s);
+      append_csv_number(out, g.propellant_remaining_kg);
+      append_csv_number(out, g.perigee_error_m / 1000.0);
+      append_csv_number(out, g.apogee_error_m / 1000.0);
+      append_csv_number(out, g.inclination_error_rad * 180.0 / M_PI);
+    } else {
+      out.append(5, ',');
+    }
   }
   out.push_back('\n');
 }

@@ -27,6 +27,9 @@ struct CaseOutcome {
   // then each variable's (result_values()).
   std::vector<double> target_values;
   StateRecord final;  // when ok
+  // A guided mission's row ends with its guidance columns (contract, "Closed-loop guidance").
+  bool guided = false;
+  std::optional<GuidanceSummary> guidance;  // when ok and cut off
 };
 
 // The result's value columns: one per target, or one per path of a target that varies a list

@@ -245,6 +245,17 @@ TEST(UpfgClosedLoop, ABurnTooShortBurnsOutWithVelocityToGo) {
   EXPECT_GT(f.velocity_to_go_m_s, 300.0);
 }
 
+TEST(UpfgCycle, NotConvergingIsAFailureWithItsReason) {
+  // The first cycle of the climb needs ~20 passes to settle to 1e-4; allowed 3 it must say so.
+  const UpfgTarget target = target_orbit(200.0, 400.0, cross(suborbital_position(), suborbital_velocity()));
+  const UpfgVehicle now{0.0, suborbital_position(), suborbital_velocity(), upper_stage.thrust_n / upper_stage.mass_kg,
+                        {{upper_stage.thrust_n, upper_stage.ve_m_s, upper_stage.mass_kg, upper_stage.duration_s}}};
+  const UpfgCycle c = upfg_cycle(mu, now, target, upfg_first_memory(mu, now, target), 3);
+  EXPECT_FALSE(c.ok);
+  EXPECT_EQ(c.failure, "did not converge in 3 iterations");
+  EXPECT_TRUE(upfg_cycle(mu, now, target, upfg_first_memory(mu, now, target)).ok);
+}
+
 TEST(UpfgTargetPlane, ChoosesThePlaneNearerTheVelocityAndRefusesTheUnreachable) {
   // At latitude 28.5 deg, longitude 0: a 51.6 deg plane, moving north-east or south-east.
   const double lat = 28.5 * M_PI / 180, inc = 51.6 * M_PI / 180;
