@@ -29,6 +29,8 @@ RULES = [
          why="solve/ drives the flights and analyses; what they share with it is in base/, not solve/summary.h"),
     dict(files=["settings/", "units/", "integrate/", "base/"], forbidden=["physics/"],
          why="settings are plain data, units and integrators generic: physics builds on them, not the reverse"),
+    dict(files=["guidance/"], only=["base/", "guidance/"],
+         why="guidance/ is the law alone (state in, steering out): the flight loop feeds it, it knows no mission"),
     dict(files=["base/"], only=["base/"],
          why="base/ is the floor every layer stands on, so it stands on nothing else"),
 ]
@@ -133,7 +135,8 @@ PLANTED = [
     ("loader/schema.cpp", ['#include "output/json_writer.h"'], 1, 1),
     ("analysis/injection.h", ["#pragma once", "", '  #  include "solve/summary.h"'], 3, 2),
     ("integrate/dopri5.h", ['#include "physics/state.h"'], 1, 3),
-    ("base/json_writer.cpp", ['#include "base/json_writer.h"', '#include "units/quantity.h"'], 2, 4),
+    ("guidance/upfg.cpp", ['#include "guidance/upfg.h"', '#include "physics/eci_state.h"'], 2, 4),
+    ("base/json_writer.cpp", ['#include "base/json_writer.h"', '#include "units/quantity.h"'], 2, 5),
 ]
 
 

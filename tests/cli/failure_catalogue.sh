@@ -79,6 +79,11 @@ case $row in
       --set 'targets.1.start=[-0.006, 3 m]' --set 'targets.1.tolerance=[1e-9, 1e-6 m]' ;;
   capability_not_bracketed)
     expect solve missions/vehicle/table6-payload-capability.yaml --set 'capability.bracket=[5000 lb, 8000 lb]' ;;
+  guidance_propellant)
+    expect solve missions/guided/cape-canaveral-upfg.yaml --set 'guidance.target.apogee_altitude=100000 km' ;;
+  guidance_failed)
+    expect solve missions/guided/cape-canaveral-upfg.yaml --set 'launch_site.azimuth=45 deg' \
+      --set 'guidance.target.inclination=28.5 deg' ;;
   infeasible)
     expect solve missions/vehicle/table6-optimal-payload.yaml --set 'optimize.constraints.1.altitude=2000 km' ;;
   not_optimal)

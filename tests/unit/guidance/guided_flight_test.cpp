@@ -25,7 +25,7 @@ namespace {
 
 const std::string kMission = std::string(ASCENT_SOURCE_DIR) + "/missions/guided/cape-canaveral-upfg.yaml";
 
-Summary solve(std::vector<std::pair<std::string, std::string>> sets) {
+Summary solve(const std::vector<Override>& sets) {
   return solve_mission(load_mission_file(kMission, sets));
 }
 
@@ -68,7 +68,7 @@ TEST(GuidedFlight, IspScaleAndJ2AreAbsorbed) {
 }
 
 TEST(GuidedFlight, BurningOutFirstIsGuidancePropellant) {
-  const Summary s = solve({{"guidance.target.apogee_altitude", "3000 km"}});
+  const Summary s = solve({{"guidance.target.apogee_altitude", "100000 km"}});
   EXPECT_EQ(s.termination, Termination::guidance_propellant);
   EXPECT_NE(s.reason.find("burn2 burned out with "), std::string::npos) << s.reason;
   EXPECT_NE(s.reason.find(" m/s still to go"), std::string::npos) << s.reason;
