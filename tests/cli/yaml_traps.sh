@@ -47,7 +47,7 @@ fixture_trap duplicate_key duplicate-key.yaml
 fixture_trap two_documents two-documents.yaml
 fixture_trap empty_file empty.yaml
 printf '' >"$SCRATCH/zero-bytes.yaml"
-trap_case zero_bytes "$SCRATCH/zero-bytes.yaml" "$SCRATCH/zero-bytes.yaml: found an empty file (no YAML document), expected a mission: a mapping with keys name, description, flight, environment, integrator, launch, vehicle, stages, targets, launch_site, capability, optimize, expect"
+trap_case zero_bytes "$SCRATCH/zero-bytes.yaml" "$SCRATCH/zero-bytes.yaml: found an empty file (no YAML document), expected a mission: a mapping with keys name, description, flight, environment, integrator, launch, vehicle, stages, targets, launch_site, capability, optimize, guidance, expect"
 # Sizes past the contract's limits, rejected before anything is allocated.
 fixture_trap intervals_too_many intervals-too-many.yaml
 fixture_trap max_iterations_too_many max-iterations-too-many.yaml
