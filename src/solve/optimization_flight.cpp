@@ -54,7 +54,8 @@ OptimizationMeasure measure_optimization_flight(const MissionSettings& mission) 
   std::vector<StateRecord> ends(mission.stages.size());
   FlightLoads peak;
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
-    const bool at_end = stage_time_s == plan.stages[i].duration_s;
+    // A guided burn ends where guidance cuts it off: its last row, whatever its time.
+    const bool at_end = stage_time_s == plan.stages[i].duration_s || (plan.guidance && plan.guidance->guides(i));
     if (!at_end && !limits) return;
     const StateRecord record = state_record(plan, i, stage_time_s, time_s, x);
     if (at_end) ends[i] = record;

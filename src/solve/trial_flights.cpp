@@ -78,7 +78,9 @@ FlightOutcome TrialFlights::fly(const std::vector<StageSettings>& stages, std::s
   // (the rows before it would be written and overwritten, 70 a flight on the report's mesh).
   std::vector<StateRecord>* stage_ends = from_launch ? &stage_ends_ : nullptr;
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
-    if (stage_time_s == plan_.stages[i].duration_s) keep_stage_end(plan_, i, time_s, x, end_altitudes_m_, stage_ends);
+    // A guided burn ends where guidance cuts it off: its last row, whatever its time.
+    if (stage_time_s == plan_.stages[i].duration_s || (plan_.guidance && plan_.guidance->guides(i)))
+      keep_stage_end(plan_, i, time_s, x, end_altitudes_m_, stage_ends);
   };
   const FlightOutcome outcome = fly_model(plan_, first, last, start, observe);
   if (from_launch && outcome.termination == Termination::ok) stage_ends_of_ = plan_.stages;  // no allocation after the first
