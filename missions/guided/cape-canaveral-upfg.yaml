@@ -42,7 +42,7 @@ stages:
     intervals: 10
   - id: coast2
     duration: 10 s
-    initial_mass: 7000 lb
+    initial_mass: 4000 lb
     diameter: 3 m
     intervals: 10
 

@@ -414,6 +414,21 @@ const BlockSpec& vehicle_stage_block() {
                 .defaults_to(0.0)
                 .bounded(Bound::non_negative)
                 .binds<&VehicleStageSettings::jettison_mass_kg>(),
+            quantity("thrust_scale", Kind::dimensionless,
+                     "The flown thrust and mass flow over the stated, in every burn of this stage (Isp unchanged; "
+                     "times a stage of motion's own). Guidance is not told; a derived burn burns its propellant at "
+                     "the flown flow.")
+                .defaults_to(1.0)
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::thrust_scale>()
+                .quiet_at_default(),
+            quantity("isp_scale", Kind::dimensionless,
+                     "The flown Isp over the stated, at the same mass flow, in every burn of this stage (times a "
+                     "stage of motion's own). Guidance is not told.")
+                .defaults_to(1.0)
+                .bounded(Bound::positive)
+                .binds<&VehicleStageSettings::isp_scale>()
+                .quiet_at_default(),
         },
         {"isp", "mass_flow"}, {}, "id"};
   }();

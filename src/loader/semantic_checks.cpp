@@ -120,7 +120,7 @@ class Checker {
     const StageSettings& s = m_.stages[i];
     const BlockReader r = stage_reader(i);
     require_bounds(r, *mission_block().field("stages")->block, &s);
-    const double burnt_kg = s.mass_flow_kg_s * s.duration_s;
+    const double burnt_kg = s.mass_flow_kg_s * (s.thrust_scale * s.vehicle_thrust_scale) * s.duration_s;  // flown
     if (!(s.initial_mass_kg - burnt_kg > 0.0)) {
       fail_key(r, "mass_flow",
                shown(r, "mass_flow", s.mass_flow_kg_s, Kind::mass_flow) +

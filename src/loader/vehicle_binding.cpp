@@ -125,7 +125,7 @@ void check_written_values(const std::vector<StageSettings>& derived, const std::
 // Every stage of motion must keep a positive mass; only a payload of 0 can break that.
 void check_derived_masses(const MissionSettings& m, const BlockReader& vr) {
   for (const StageSettings& s : m.stages) {
-    const double end_kg = s.initial_mass_kg - s.mass_flow_kg_s * s.duration_s;
+    const double end_kg = s.initial_mass_kg - s.mass_flow_kg_s * (s.thrust_scale * s.vehicle_thrust_scale) * s.duration_s;
     if (s.initial_mass_kg > 0.0 && end_kg > 0.0) continue;
     fail_key(vr, "payload",
              shown(vr, "payload", m.vehicle->payload_kg, Kind::mass) +

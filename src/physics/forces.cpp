@@ -12,8 +12,10 @@ StageModel make_stage_model(const StageSettings& stage) {
   model.initial_mass_kg = stage.initial_mass_kg;
   // Flown, not stated: thrust_scale scales thrust and flow together, isp_scale the thrust alone
   // (contract, "Closed-loop guidance"). At 1 they are the stated numbers, bit for bit (x * 1 == x).
-  model.mass_flow_kg_s = stage.mass_flow_kg_s * stage.thrust_scale;
-  model.vacuum_thrust_n = stage.vacuum_thrust_n * (stage.thrust_scale * stage.isp_scale);
+  const double thrust_scale = stage.thrust_scale * stage.vehicle_thrust_scale;
+  const double isp_scale = stage.isp_scale * stage.vehicle_isp_scale;
+  model.mass_flow_kg_s = stage.mass_flow_kg_s * thrust_scale;
+  model.vacuum_thrust_n = stage.vacuum_thrust_n * (thrust_scale * isp_scale);
   model.thrust_ratio = stage.thrust_ratio;
   model.reference_area_m2 = M_PI * stage.diameter_m * stage.diameter_m / 4.0;
   model.has_tilt = stage.tilt.has_value();

@@ -53,6 +53,10 @@ struct StageSettings {
   // times more at the same flow. Only the flight sees them; guidance knows the stated stage.
   double thrust_scale = 1.0;
   double isp_scale = 1.0;
+  // The vehicle stage's scales, which the vehicle form's derivation writes (not keys of a stage of
+  // motion): the flown values are the stated times both.
+  double vehicle_thrust_scale = 1.0;
+  double vehicle_isp_scale = 1.0;
 };
 
 enum class AtmosphereModel { rally6, vacuum, us1976, exponential, table };

@@ -15,8 +15,9 @@ namespace ascent {
 // in lb and differ by 7e-12 relative once converted to kg.
 constexpr double kStagingMassSlack = 1e-9;
 
+// The mass flown: at the flown flow (thrust_scale; x 1 is exact, so unscaled stages are unchanged).
 inline double stage_end_mass_kg(const StageSettings& stage) {
-  return stage.initial_mass_kg - stage.mass_flow_kg_s * stage.duration_s;
+  return stage.initial_mass_kg - stage.mass_flow_kg_s * (stage.thrust_scale * stage.vehicle_thrust_scale) * stage.duration_s;
 }
 
 // How much more stage i (> 0) begins with than stage i - 1 ends with, when that is more than the

@@ -23,6 +23,10 @@ struct VehicleStageSettings {
   double diameter_m = 0.0;          // reference diameter while this is the lowest stage attached
   double jettison_mass_kg = 0.0;    // other mass dropped with this stage: an interstage, a fairing
   std::optional<double> ignition_mass_kg;  // M0 as the mission writes it: a check on the bookkeeping only
+  // Flown over stated (contract, "Closed-loop guidance"), for every burn of this stage: thrust and
+  // mass flow together, and the thrust at the same flow. Times a stage of motion's own scales.
+  double thrust_scale = 1.0;
+  double isp_scale = 1.0;
 };
 
 // What one stage of motion does with the vehicle.

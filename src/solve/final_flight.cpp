@@ -92,7 +92,8 @@ LossBudget loss_budget(const std::vector<StageSettings>& stages, const LossInteg
     if (!(stage.vacuum_thrust_n > 0.0)) continue;
     const double ideal =
         stage.mass_flow_kg_s > 0.0
-            ? stage.vacuum_thrust_n / stage.mass_flow_kg_s * std::log(stage.initial_mass_kg / stage_end_mass_kg(stage))
+            ? stage.vacuum_thrust_n / stage.mass_flow_kg_s * (stage.isp_scale * stage.vehicle_isp_scale) *
+                  std::log(stage.initial_mass_kg / stage_end_mass_kg(stage))
             : stage.vacuum_thrust_n * stage.duration_s / stage.initial_mass_kg;
     budget.burns.push_back({stage.id, ideal});
     budget.ideal_delta_v_m_s += ideal;

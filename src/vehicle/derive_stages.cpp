@@ -107,7 +107,9 @@ class Derivation {
     s.thrust_ratio = v.thrust_ratio;
     s.diameter_m = v.diameter_m;
     // The propellant burns at the flown mass flow (thrust_scale), the stated one times the scale.
-    const double flown_flow_kg_s = flow_kg_s * s.thrust_scale;
+    s.vehicle_thrust_scale = v.thrust_scale;
+    s.vehicle_isp_scale = v.isp_scale;
+    const double flown_flow_kg_s = flow_kg_s * (s.thrust_scale * s.vehicle_thrust_scale);
     if (duration_s) {
       const double burnt_kg = flown_flow_kg_s * *duration_s;
       if (burnt_kg > remaining_kg_[k] * (1.0 + kPropellantRoundingRel)) {
@@ -141,6 +143,8 @@ class Derivation {
     s.initial_mass_kg = mass_kg();
     s.mass_flow_kg_s = 0.0;
     s.vacuum_thrust_n = 0.0;
+    s.vehicle_thrust_scale = 1.0;
+    s.vehicle_isp_scale = 1.0;
     s.thrust_ratio = stage(last_burnt_ ? *last_burnt_ : std::min(lowest_, n - 1)).thrust_ratio;
     s.diameter_m = stage(std::min(lowest_, n - 1)).diameter_m;
   }
