@@ -59,7 +59,9 @@ OptimizationMeasure measure_optimization_flight(const MissionSettings& mission) 
   LocatedPeaks<State> planar(plan);
   LocatedPeaks<EciState> spatial(plan);
   auto observe = [&](std::size_t i, double stage_time_s, double time_s, const auto& x) {
-    if (stage_time_s == plan.stages[i].duration_s) ends[i] = state_record(plan, i, stage_time_s, time_s, x);
+    // A guided burn ends where guidance cuts it off: its last row, whatever its time.
+    const bool at_end = stage_time_s == plan.stages[i].duration_s || (plan.guidance && plan.guidance->guides(i));
+    if (at_end) ends[i] = state_record(plan, i, stage_time_s, time_s, x);
     if (!limits) return;
     if constexpr (std::is_same_v<std::decay_t<decltype(x)>, State>) {
       planar.observe(i, stage_time_s, time_s, x);

@@ -26,6 +26,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
   plan_.case_values(case_number, values_);
   mission_ = base_;  // assignment into the scratch copy reuses its storage
   outcome_.ok = false;
+  outcome_.guidance.reset();
   outcome_.reason.clear();
   outcome_.target_values.clear();
 
@@ -55,6 +56,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
     result_values(summary, mission_, outcome_.target_values);
     outcome_.final = *summary.final;
     if (outcome_.orbit_columns) orbit_values(summary, outcome_);
+    outcome_.guidance = summary.guidance;
     outcome_.ok = true;
   } catch (const CaseAbandoned&) {
     throw;
@@ -71,6 +73,7 @@ const CaseOutcome& CaseRunner::solve(std::uint64_t case_number) {
 
 void CaseRunner::append_row(std::uint64_t case_number, std::string& row) {
   solve(case_number);
+  outcome_.guided = base_.guidance.has_value();
   append_sweep_row(row, case_number, values_, result_value_columns(base_), outcome_);
 }
 

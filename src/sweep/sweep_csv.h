@@ -37,6 +37,9 @@ struct CaseOutcome {
   double perigee_altitude_m = StateRecord::none;
   double apogee_altitude_m = StateRecord::none;
   double inclination_rad = StateRecord::none;
+  // A guided mission's row ends with its guidance columns (contract, "Closed-loop guidance").
+  bool guided = false;
+  std::optional<GuidanceSummary> guidance;  // when ok and cut off
 };
 
 // Whether `mission`'s rows have the orbit columns: the 3-D model's.
