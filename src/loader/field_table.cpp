@@ -475,14 +475,14 @@ const BlockSpec& vehicle_stage_block() {
                 .defaults_to(1.0)
                 .bounded(Bound::positive)
                 .binds<&VehicleStageSettings::thrust_scale>()
-                .quiet_at_default(),
+                .omitted_while_default(),
             quantity("isp_scale", Kind::dimensionless,
                      "The flown Isp over the stated, at the same mass flow, in every burn of this stage (times a "
                      "stage of motion's own). Guidance is not told.")
                 .defaults_to(1.0)
                 .bounded(Bound::positive)
                 .binds<&VehicleStageSettings::isp_scale>()
-                .quiet_at_default(),
+                .omitted_while_default(),
         },
         {"isp", "mass_flow"}, {}, "id",
         {{"thrust_ratio", "isp_sea_level"}, {"thrust_ratio", "thrust_sea_level"},
