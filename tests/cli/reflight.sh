@@ -61,19 +61,21 @@ expect_status orbit_guess 1
 expect_out_contains orbit_guess "orbit: DOES NOT HOLD"
 
 # Rotation on, with a pitch-over, a tilt window and lift (issue 25): the gravity-turn fixture
-# (tests/fixtures/good/rotating-earth-gravity-turn.yaml: dopri5 at 1e-12, the pitch-over at an
-# altitude) and the same with the pitch-over at a time. Every stage end, the last row and the loss
+# (tests/fixtures/good/rotating-earth-gravity-turn.yaml: dopri5 at 1e-12, the pitch-over at 9 s)
+# and the same with the pitch-over at 130 m, located as an event (without the tilt window: a
+# pitch-over by altitude beside a tilt window is refused, issue 23). Every stage end, the last row and the loss
 # budget, rotation_km_s included, must agree: states to 1e-8 relative (measured 3.9e-9 on the
 # altitude, 81 km being the difference of two radii; |dr|/|r| 4.9e-11), each loss to 1e-5 m/s
 # (1e-8 of the largest, 1279 m/s; measured 1e-7). Each omega x r of the contract dropped from
 # src/physics (the launch state, the air velocity of the forces or of the steering, the
 # pitch-over, the centrifugal term of the budget) fails here; issue 25's note records by how much.
 turn=tests/fixtures/good/rotating-earth-gravity-turn.yaml
-sed 's/pitch_over: {altitude: 130 m,/pitch_over: {time: 9 s,/; s/^name: .*/name: rotating-earth-gravity-turn-timed/' \
-  "$turn" > "$SCRATCH/turn-timed.yaml"
-grep -q 'time: 9 s' "$SCRATCH/turn-timed.yaml" || fail "the timed pitch-over was not written into the fixture's copy"
+sed -e 's/pitch_over: {time: 9 s,/pitch_over: {altitude: 130 m,/; s/^name: .*/name: rotating-earth-gravity-turn-altitude/' \
+  -e '/^    tilt: /d' "$turn" > "$SCRATCH/turn-altitude.yaml"
+grep -q 'altitude: 130 m' "$SCRATCH/turn-altitude.yaml" || fail "the pitch-over by altitude was not written into the fixture's copy"
+grep -q '^    tilt: ' "$SCRATCH/turn-altitude.yaml" && fail "the tilt window was not removed from the fixture's copy"
 for variant in altitude timed; do
-  if [[ $variant == altitude ]]; then file=$turn; else file=$SCRATCH/turn-timed.yaml; fi
+  if [[ $variant == timed ]]; then file=$turn; else file=$SCRATCH/turn-altitude.yaml; fi
   run "turn_$variant" "$ASCENT" solve "$file" --out "$SCRATCH/turn-$variant"
   expect_status "turn_$variant" 0
   run "turn_${variant}_agree" "$PYTHON" "${REFLIGHT[@]}" "$SCRATCH/turn-$variant/mission-resolved.yaml" \
