@@ -58,8 +58,23 @@ done
 "$py" "$src/scripts/figures/fig8_fig9.py" "$work/fig7-two-goals" --out "$out/injection" \
   --format png --dpi "$dpi" > /dev/null
 
+# The README's Monte Carlo (section "Guided ascent and Monte Carlo"): 1705 dispersed cases of the
+# guided 51.6 deg mission, perigee error against apogee error.
+"$ascent" sweep "$src/missions/guided/iss-inclination-wind.yaml" \
+  --vary "vehicle.first.thrust_scale=disperse(3%)" --vary "vehicle.second.thrust_scale=disperse(3%)" \
+  --vary "vehicle.first.isp_scale=disperse(1%)" --vary "vehicle.second.isp_scale=disperse(1%)" \
+  --vary "vehicle.payload=disperse(1%)" --vary "burn1.tilt.amplitude=disperse(5%)" \
+  --vary "environment.density_scale=normal(1,0.05)" --samples 1705 --seed 21 --jobs 2 \
+  --out "$work/montecarlo.csv" > /dev/null 2> "$work/montecarlo.log" || {
+  echo "make_images: the Monte Carlo sweep failed:" >&2
+  tail -5 "$work/montecarlo.log" >&2
+  exit 1
+}
+"$py" "$src/scripts/plot/plot_sweep.py" "$work/montecarlo.csv" --x perigee_error_km --y apogee_error_km \
+  --out "$out/montecarlo" --format png --dpi "$dpi" > /dev/null
+
 status=0
-for image in problem-1 runs-1-3 fig7 fig3 injection-fig8 injection-fig9; do
+for image in problem-1 runs-1-3 fig7 fig3 injection-fig8 injection-fig9 montecarlo; do
   size=$(stat -c %s "$out/$image.png")
   echo "$out/$image.png ($size bytes)"
   if [ "$size" -ge "$max_bytes" ]; then
