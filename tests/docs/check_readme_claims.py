@@ -9,9 +9,13 @@ needs that left out two of the libraries the binary links. Checked, each yes/no:
   lines, with any `# comment` and the trailing blanks removed, is a line of PATH treated the same
   way, and they come in PATH's order (lines may be skipped between them: an excerpt shortens);
 - the runtime packages: the Debian packages named in backticks on the line after
-  `<!-- runtime-packages -->` up to the word "packages" are exactly those that own the shared
-  libraries the binary itself links (its ELF NEEDED entries, resolved by ldd, owned per
-  `dpkg -S`), less libc6, libstdc++6 and libgcc-s1, which every Debian host has.
+  `<!-- runtime-packages -->` up to the word "packages" are what a host needs to start the
+  binary: each owns a shared library the binary itself links (its ELF NEEDED entries, resolved by
+  ldd, owned per `dpkg -S`), and every package owning one is named, or is installed with a named
+  one (a dependency, per `dpkg-query`'s Depends, followed through), or is libc6, libstdc++6 or
+  libgcc-s1, which every Debian host has. (g++ links with --as-needed, so its binary NEEDs only
+  the four named packages' libraries; clang's sanitizer build also NEEDs IPOPT's BLAS, LAPACK and
+  MUMPS, which come with coinor-libipopt1v5.)
 
 The files are README.md and docs/*.md. Exits 1 on any failure, listing them all.
 """
@@ -106,6 +110,22 @@ def linked_packages(ascent):
     return packages - EVERY_HOST
 
 
+def installed_with(packages):
+    """The packages apt installs with `packages`: their Depends, followed through."""
+    seen, todo = set(), list(packages)
+    while todo:
+        package = todo.pop()
+        if package in seen:
+            continue
+        seen.add(package)
+        depends = subprocess.run(["dpkg-query", "-W", "-f=${Depends}", package], capture_output=True, text=True)
+        for alternative in re.split(r"[,|]", depends.stdout):
+            name = alternative.strip().split(" ")[0].split(":")[0]
+            if name:
+                todo.append(name)
+    return seen
+
+
 def main():
     root, ascent = root_and_ascent(__doc__)
     if ascent is None:
@@ -120,9 +140,12 @@ def main():
         failures.append(f"no {PACKAGES_MARKER} list of the packages a host needs to run ascent")
     else:
         linked = linked_packages(ascent)
-        if named != linked:
-            failures.append(f"the runtime packages named {sorted(named)} differ from those the binary "
-                            f"links {sorted(linked)}")
+        if not named <= linked:
+            failures.append(f"the runtime packages named {sorted(named - linked)} own no library the binary links")
+        missing = linked - installed_with(named)
+        if missing:
+            failures.append(f"the binary links libraries of {sorted(missing)}, which no named runtime package "
+                            f"brings (named: {sorted(named)})")
     for failure in failures:
         print(f"FAIL {failure}")
     print(f"{found} excerpts and the runtime package list checked, {len(failures)} failures")
